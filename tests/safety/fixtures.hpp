@@ -63,8 +63,12 @@ class Sensors {
   void sample(Nanos now, bool standing) {
     const double share = standing ? 0.46 : 0.10;
     ++seq_;
+    // Standing, each foot's CoP sits standing_cop_x_m ahead of the plate centre (CoP_x =
+    // -My/Fz, design.md), where S1's erect target is.
+    const double cop_x = standing ? standing_cop_x_m : 0.0;
     auto wrench = [&](double fz) {
-      return Wrench{noise(0.8), noise(0.8), fz + noise(1.5), noise(0.1), noise(0.1), noise(0.05)};
+      return Wrench{noise(0.8), noise(0.8), fz + noise(1.5), noise(0.1), -cop_x * fz + noise(0.1),
+                    noise(0.05)};
     };
     plates.left = {wrench(share * weight_), now, seq_};
     plates.right = {wrench(share * weight_), now, seq_};
@@ -94,6 +98,7 @@ class Sensors {
   SensorView view() const { return {plates, walker, joints, actuator, stim}; }
   double weight() const { return weight_; }
 
+  double standing_cop_x_m = 0.020;
   ForcePlateSample plates{};
   WalkerSample walker{};
   JointSample joints{};
