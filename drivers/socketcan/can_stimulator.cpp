@@ -1,0 +1,228 @@
+#include "drivers/socketcan/can_stimulator.hpp"
+
+#include <string>
+
+namespace stance::can {
+
+namespace {
+constexpr Nanos kAliveTimeout = from_seconds(1.0);
+constexpr Nanos kBaselineRefresh = from_seconds(1.0);
+}  // namespace
+
+CanStimulator::CanStimulator(CanMaster& master, const config::Profile& profile)
+    : master_(master),
+      profile_(profile),
+      layout_(master.layout()),
+      link_(master, master.layout().stimulator, "stimulator"),
+      sdo_(master, master.layout().stimulator),
+      readback_(static_cast<std::size_t>(master.layout().stim_channels)),
+      readback_at_(static_cast<std::size_t>(master.layout().stim_channels), -1) {
+  master_.endpoint().on(canopen::cob::tpdo1 + layout_.stimulator, [this](const CanFrame& f) {
+    const Decoded<stim::StatusFrame> s = stim::decode_status(layout_, f);
+    if (!s) {
+      master_.endpoint().reject(f, s.error);
+      return;
+    }
+    for (int k = 0; k < stim::kChannelsPerFrame; ++k) {
+      const int index = s->first_channel() - 1 + k;
+      if (index >= layout_.stim_channels) break;
+      readback_[static_cast<std::size_t>(index)] = s->channel[static_cast<std::size_t>(k)];
+      readback_at_[static_cast<std::size_t>(index)] = f.timestamp;
+    }
+  });
+  master_.endpoint().on(canopen::cob::tpdo2 + layout_.stimulator, [this](const CanFrame& f) {
+    const Decoded<stim::StateFrame> s = stim::decode_state(layout_, f);
+    if (!s) {
+      master_.endpoint().reject(f, s.error);
+      return;
+    }
+    state_ = *s;
+    state_seen_ = true;
+    state_at_ = f.timestamp;
+  });
+}
+
+drivers::IoResult CanStimulator::on_configure() {
+  std::string error;
+  if (!link_.await_alive(kAliveTimeout, error)) {
+    set_error(error);
+    return drivers::IoResult::error;
+  }
+  std::uint32_t channels = 0, pw_max = 0;
+  if (!sdo_.read(stim::obj::channel_count, 0, channels, "read channel count", error) ||
+      !sdo_.read(stim::obj::pw_max, 0, pw_max, "read PW maximum", error)) {
+    set_error(std::string(device_name()) + ": " + error);
+    return drivers::IoResult::error;
+  }
+  if (static_cast<int>(channels) < layout_.stim_channels) {
+    set_error(std::string(device_name()) + ": the stimulator has " + std::to_string(channels) +
+              " channels; the profile uses channel " + std::to_string(layout_.stim_channels));
+    return drivers::IoResult::error;
+  }
+  if (static_cast<int>(pw_max) < layout_.stim_pw_max_us) {
+    set_error(std::string(device_name()) + ": the stimulator's PW maximum is " +
+              std::to_string(pw_max) + " us, below the site's hardware limit of " +
+              std::to_string(layout_.stim_pw_max_us) + " us: fix limits.toml");
+    return drivers::IoResult::error;
+  }
+  const auto ms = [](Nanos t) { return static_cast<std::uint32_t>(t / 1'000'000); };
+  const std::uint32_t consumer = (static_cast<std::uint32_t>(layout_.controller) << 16) |
+                                 ms(layout_.heartbeat_timeout);
+  if (!sdo_.write(stim::obj::keepalive, 1, ms(layout_.keepalive_hold), 2, "set keep-alive hold", error) ||
+      !sdo_.write(stim::obj::keepalive, 2, ms(layout_.keepalive_ramp), 2, "set keep-alive ramp", error) ||
+      !sdo_.write(stim::obj::keepalive, 3, ms(layout_.command_timeout), 2, "set command timeout", error) ||
+      !sdo_.write(stim::obj::consumer_heartbeat, 1, consumer, 4, "set controller heartbeat", error)) {
+    set_error(std::string(device_name()) + ": " + error);
+    return drivers::IoResult::error;
+  }
+  return drivers::IoResult::ok;
+}
+
+drivers::IoResult CanStimulator::on_activate() {
+  std::string error;
+  if (!link_.start(kAliveTimeout, error)) {
+    set_error(error);
+    return drivers::IoResult::error;
+  }
+  state_seen_ = false;  // only what the stimulator says once started counts
+  active_since_ = master_.now();
+  return drivers::IoResult::ok;
+}
+
+drivers::IoResult CanStimulator::on_deactivate() {
+  std::string error;
+  const bool zeroed = send_all(std::vector<stim::ChannelSetting>(readback_.size()), sequence_++, false, error);
+  link_.stop();
+  if (!zeroed) {
+    set_error(error);
+    return drivers::IoResult::error;
+  }
+  return drivers::IoResult::ok;
+}
+
+bool CanStimulator::settings_of(const safety::SafeStimCommand& c,
+                                std::vector<stim::ChannelSetting>& out, std::string& error) const {
+  out.assign(static_cast<std::size_t>(layout_.stim_channels), stim::ChannelSetting{});
+  for (const safety::ChannelCommand& ch : c.channels()) {
+    if (ch.channel < 1 || ch.channel > layout_.stim_channels) {
+      error = std::string(device_name()) + ": write refused: channel " + std::to_string(ch.channel) +
+              " is not one of the stimulator's 1-" + std::to_string(layout_.stim_channels);
+      return false;
+    }
+    if (ch.pw_us < 0 || ch.pw_us > layout_.stim_pw_max_us) {
+      error = std::string(device_name()) + ": write refused: channel " + std::to_string(ch.channel) +
+              " PW " + std::to_string(ch.pw_us) + " us outside 0-" +
+              std::to_string(layout_.stim_pw_max_us) + " us";
+      return false;
+    }
+    out[static_cast<std::size_t>(ch.channel - 1)] = {ch.pw_us, stim::amplitude_to_da(ch.amplitude_ma)};
+  }
+  return true;
+}
+
+bool CanStimulator::send_all(const std::vector<stim::ChannelSetting>& s, int sequence,
+                             bool baseline, std::string& error) {
+  for (const CanFrame& f : stim::encode_all_groups(layout_, s, sequence, baseline)) {
+    if (IoStatus st = master_.endpoint().send(f); !st) {
+      error = std::string(device_name()) + ": " + st.error;
+      return false;
+    }
+    ++frames_sent_;
+  }
+  return true;
+}
+
+drivers::IoResult CanStimulator::do_write(const safety::SafeStimCommand& command) {
+  master_.service();
+  std::vector<stim::ChannelSetting> settings;
+  std::string error;
+  if (!settings_of(command, settings, error) ||
+      !send_all(settings, sequence_, false, error)) {
+    set_error(error);
+    return drivers::IoResult::error;
+  }
+  sequence_ = (sequence_ + 1) & 0x0F;
+  return drivers::IoResult::ok;
+}
+
+drivers::IoResult CanStimulator::write_keepalive_baseline(const safety::SafeStimCommand& baseline) {
+  if (!require_active("write_keepalive_baseline")) return drivers::IoResult::error;
+  std::vector<stim::ChannelSetting> settings;
+  std::string error;
+  if (!settings_of(baseline, settings, error)) {
+    set_error(error);
+    return drivers::IoResult::error;
+  }
+  const Nanos t = master_.now();
+  const bool changed =
+      !baseline_sent_ || settings.size() != last_baseline_.size() ||
+      [&] {
+        for (std::size_t i = 0; i < settings.size(); ++i) {
+          if (settings[i].pw_us != last_baseline_[i].pw_us ||
+              settings[i].amplitude_da != last_baseline_[i].amplitude_da) {
+            return true;
+          }
+        }
+        return false;
+      }();
+  const Nanos since = t - baseline_sent_at_;
+  if (baseline_sent_ && !(changed && since >= layout_.baseline_period) && since < kBaselineRefresh) {
+    return drivers::IoResult::ok;
+  }
+  if (!send_all(settings, sequence_, true, error)) {
+    set_error(error);
+    return drivers::IoResult::error;
+  }
+  last_baseline_ = std::move(settings);
+  baseline_sent_at_ = t;
+  baseline_sent_ = true;
+  return drivers::IoResult::ok;
+}
+
+std::string CanStimulator::trust_problem() const {
+  std::string why = link_.problem();
+  const auto add = [&why](const std::string& s) {
+    if (s.empty()) return;
+    if (!why.empty()) why += "; ";
+    why += s;
+  };
+  if (link_.active_emergency()) add(link_.emergency_text());
+  const Nanos t = master_.now();
+  // State PDOs follow SYNC, which starts with the first control tick after activation.
+  const Nanos last = state_seen_ ? state_at_ : active_since_;
+  if (t - last > layout_.heartbeat_timeout) {
+    add("stimulator state PDO not received for " + std::to_string((t - last) / 1'000'000) + " ms");
+  } else if (state_seen_ && state_.mode != stim::StimMode::normal) {
+    add("stimulator in " + std::string(stim::to_string(state_.mode)) +
+        " (its keep-alive tripped: the controller was silent)");
+  }
+  return why;
+}
+
+drivers::IoResult CanStimulator::do_read(StimulatorStatus& status) {
+  master_.service();
+  status.channels.clear();
+  status.channels.reserve(profile_.muscles.size());
+  Nanos newest = 0;
+  for (const config::Muscle& m : profile_.muscles) {
+    const std::size_t i = static_cast<std::size_t>(m.channel - 1);
+    const stim::ChannelReadback& r = readback_[i];
+    ChannelStatus c;
+    c.channel = m.channel;
+    c.applied_pw_us = r.pw_us;
+    c.applied_amplitude_ma = stim::da_to_ma(r.amplitude_da);
+    c.state = r.state;
+    status.channels.push_back(c);
+    if (readback_at_[i] > newest) newest = readback_at_[i];
+  }
+  status.stamp = newest;
+  const std::string why = trust_problem();
+  status.device_error = !why.empty();
+  if (status.device_error) {
+    set_error(std::string(device_name()) + ": " + why);
+    return drivers::IoResult::error;
+  }
+  return drivers::IoResult::ok;
+}
+
+}  // namespace stance::can
