@@ -6,6 +6,10 @@ add_library(stance_app STATIC
   motion_signals.cpp
   recorder.cpp
   run_command.cpp
+  scenario_checks.cpp
+  scenario_command.cpp
+  scenario_file.cpp
+  scenario_runner.cpp
   session_summary.cpp
   sim_session.cpp
   status_line.cpp
@@ -14,8 +18,16 @@ add_library(stance_app STATIC
   trial_command.cpp
   trial_runner.cpp)
 target_link_libraries(stance_app PUBLIC
-  stance_sim stance_states stance_control stance_safety stance_protocol stance_config
+  stance_sim stance_states stance_control stance_safety stance_safety_config stance_protocol stance_config
   stance_drivers stance_core fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   stance_warnings)
+# `stance run --drivers can`: the CAN composition (drivers/socketcan/).
+target_sources(stance_app PRIVATE can_session.cpp)
+target_link_libraries(stance_app PUBLIC stance_socketcan)
+# `stance run` publishes telemetry over DDS (telemetry/, issue 5).
+target_link_libraries(stance_app PUBLIC stance_telemetry_publisher)
+# `stance scenario`: fault injection (simulation only) and the scenario files' TOML.
+target_link_libraries(stance_app PUBLIC stance_fault_injection PRIVATE tomlplusplus::tomlplusplus)
+
 add_executable(stance main.cpp)
 target_link_libraries(stance PRIVATE stance_app CLI11::CLI11 stance_warnings)

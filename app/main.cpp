@@ -9,6 +9,7 @@
 
 #include "app/check_config_command.hpp"
 #include "app/run_command.hpp"
+#include "app/scenario_command.hpp"
 #include "app/trial_command.hpp"
 #include "config/load.hpp"
 
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
                       "none: no stimulation; baseline: open-loop baseline; feedback: CoP feedback")
       ->check(CLI::IsMember({"none", "baseline", "feedback"}))
       ->capture_default_str();
+  run_cmd->add_option("--gain-scale", run.gain_scale, "Multiply every PID gain by K")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   run_cmd->add_flag("--no-walker", no_walker, "The simulated subject has no walker to hold");
   run_cmd->add_flag("--paced", run.paced, "Pace the loop in real time (default: lock-step)");
   run_cmd->add_option("--commands", run.commands_file,
@@ -46,6 +50,24 @@ int main(int argc, char** argv) {
                     "Read operator commands from the terminal while the session runs in real "
                     "time; SPACE or ESC is estop at once; 'quit' when seated");
   run_cmd->add_flag("--quiet", run.quiet, "No per-second status lines");
+  run_cmd->add_option("--drivers", run.drivers,
+                      "sim: the simulated subject in-process; can: CAN devices (hardware or "
+                      "stance-devsim) on --can-if, paced in real time")
+      ->check(CLI::IsMember({"sim", "can"}))
+      ->capture_default_str();
+  run_cmd->add_option("--can-if", run.can_if, "SocketCAN interface for --drivers can")
+      ->capture_default_str();
+  // Telemetry over DDS (telemetry/, issue 5).
+  run_cmd->add_flag("--no-telemetry", run.telemetry.disable, "Do not publish telemetry over DDS");
+  run_cmd->add_option("--domain", run.telemetry.domain_id,
+                      "DDS domain id (default: the telemetry config's, 0)")
+      ->check(CLI::Range(0, 232));
+  run_cmd->add_option("--telemetry-config", run.telemetry.config_file,
+                      "TOML file with a [telemetry] table (default: config/telemetry.toml)");
+  run_cmd->add_option("--security", run.telemetry.security_dir,
+                      "DDS Security identity directory (scripts/security/make-lab-pki)");
+  run_cmd->add_flag("--allow-remote-commands", run.telemetry.allow_remote_commands,
+                    "Accept operator commands on rt/stance/command (requires --security)");
 
   app::TrialCommandOptions trial;
   std::string postures_csv;
@@ -73,6 +95,16 @@ int main(int argc, char** argv) {
       cli.add_subcommand("check-config", "Validate a subject profile and print what it loaded");
   check_cmd->add_option("file", check_file, "Profile name or path")->required();
   check_cmd->add_option("--limits", check_limits, "Site limits file");
+
+  app::ScenarioCommandOptions scenario;
+  std::string scenario_record;
+  CLI::App* scenario_cmd = cli.add_subcommand(
+      "scenario", "Run fault-injection scenario files (docs/scenarios.md) against the simulated "
+                  "subject; PASS/FAIL per expectation, non-zero exit on any failure");
+  scenario_cmd->add_option("files", scenario.files, "Scenario TOML files")->required();
+  scenario_cmd->add_flag("--quiet", scenario.quiet, "Only the PASS/FAIL lines, not the events");
+  scenario_cmd->add_option("--record", scenario_record,
+                           "Write one CSV row per control tick (one scenario file only)");
 
   try {
     cli.parse(argc, argv);
@@ -102,6 +134,10 @@ int main(int argc, char** argv) {
       return app::run_trial_command(trial);
     }
     if (*check_cmd) return app::check_config(check_file, check_limits);
+    if (*scenario_cmd) {
+      if (!scenario_record.empty()) scenario.record_file = scenario_record;
+      return app::run_scenario_command(scenario);
+    }
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "configuration rejected; nothing was started:\n%s\n", e.what());
     return 2;

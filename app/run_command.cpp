@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/can_session.hpp"
 #include "app/command_script.hpp"
 #include "app/console_input.hpp"
 #include "app/terminal.hpp"
@@ -21,6 +22,8 @@
 #include "app/sim_session.hpp"
 #include "app/status_line.hpp"
 #include "config/load.hpp"
+#include "safety/safety_config_load.hpp"
+#include "telemetry/launch.hpp"
 
 namespace stance::app {
 
@@ -110,6 +113,9 @@ bool seated_and_still(const states::Decision& d) {
 
 int run_session(const RunOptions& opt) {
   const config::Profile profile = config::load_profile_by_name(opt.subject, opt.limits_file);
+  // Checked before anything starts: remote commanding without DDS Security is refused here.
+  const telemetry::TelemetryConfig telemetry_config =
+      telemetry::resolve_telemetry_config(opt.telemetry, profile.control.rate_hz);
 
   const bool interactive = opt.interactive;
   std::vector<TimedCommand> script;
@@ -129,14 +135,35 @@ int run_session(const RunOptions& opt) {
   sim_options.walker = opt.walker;
   LoopOptions loop_options;
   loop_options.stimulation = opt.stimulation;
-  SimSession sim_session(profile, sim_options, loop_options);
-  Session& session = sim_session;
+  loop_options.gain_scale = opt.gain_scale;
+  // config/safety.toml when present (it states the defaults; a site may change it).
+  if (std::filesystem::exists(safety::default_safety_config_path())) {
+    loop_options.safety = safety::load_safety_config(safety::default_safety_config_path());
+  }
+  // --drivers can: the CAN devices are real (or stance-devsim's); the session paces itself on
+  // the bus clock and knows nothing of the subject's body (no truth, no sim options).
+  const bool can_drivers = opt.drivers == "can";
+  if (can_drivers && !opt.walker) {
+    throw std::runtime_error("--no-walker configures the simulated subject; with --drivers can "
+                             "the subject is not simulated here (give it to stance-devsim)");
+  }
+  std::unique_ptr<SimSession> sim_session;
+  std::unique_ptr<SocketCanSession> can_session;
+  if (can_drivers) {
+    can_session = std::make_unique<SocketCanSession>(profile, opt.can_if, loop_options);
+  } else {
+    sim_session = std::make_unique<SimSession>(profile, sim_options, loop_options);
+  }
+  Session& session = can_drivers ? static_cast<Session&>(*can_session) : *sim_session;
 
   std::unique_ptr<CsvRecorder> recorder;
   if (!opt.record_file.empty()) recorder = std::make_unique<CsvRecorder>(opt.record_file, profile);
+  // The publisher owns its thread; the loop only offers (never blocks) and polls commands.
+  const std::unique_ptr<telemetry::TelemetryPublisher> telemetry =
+      telemetry::start_telemetry(telemetry_config, profile);
 
   CommandFeed feed = interactive ? CommandFeed() : CommandFeed(std::move(script));
-  const bool paced = opt.paced || interactive;
+  const bool paced = (opt.paced || interactive) && !can_drivers;  // a CAN session paces itself
   if (interactive) {
     std::signal(SIGINT, on_sigint);
     std::fprintf(stderr,
@@ -155,6 +182,7 @@ int run_session(const RunOptions& opt) {
 
   for (Nanos t = session.next_time(); t <= end; t = session.next_time()) {
     std::optional<states::Command> cmd = feed.next(t);
+    if (!cmd && telemetry) cmd = telemetry->poll_command();
     if (g_interrupted.exchange(false)) {
       states::Command estop;
       estop.kind = states::Command::Kind::estop;
@@ -163,6 +191,7 @@ int run_session(const RunOptions& opt) {
     }
     if (paced) std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(t));
     const TickRecord& rec = session.step(cmd);
+    if (telemetry) telemetry->offer(rec, session.loop().decision(), session.loop().events());
     if (interactive && feed.is_tty() && !session.loop().events().empty()) std::fputc('\n', stdout);
     print_events(session.loop());
     if (recorder) recorder->write(rec);
@@ -190,9 +219,34 @@ int run_session(const RunOptions& opt) {
   }
   if (interactive && feed.is_tty()) std::fputc('\n', stdout);
   if (recorder) recorder->close();
-  const sim::Truth& truth = sim_session.world().truth();
-  summary.set_fall(truth.fallen ? std::optional<double>(to_seconds(truth.fell_at)) : std::nullopt,
-                   truth.fall_reason);
+  if (telemetry) {
+    const telemetry::PublisherStats ts = telemetry->shutdown();
+    std::fprintf(stderr, "telemetry: %llu samples published, %llu dropped by the queue\n",
+                 static_cast<unsigned long long>(ts.published),
+                 static_cast<unsigned long long>(ts.dropped));
+  }
+
+  if (sim_session) {
+    const sim::Truth& truth = sim_session->world().truth();
+    summary.set_fall(truth.fallen ? std::optional<double>(to_seconds(truth.fell_at)) : std::nullopt,
+                     truth.fall_reason);
+  } else {
+    summary.set_fall(std::nullopt, "");  // hardware reports no falls: staff and harness do
+    const can::ProtocolErrors& rejected = can_session->can().master().endpoint().errors();
+    if (rejected.total() > 0) {
+      std::fprintf(stderr, "CAN session: %llu frames rejected (%llu undocumented)\n",
+                   static_cast<unsigned long long>(rejected.total()),
+                   static_cast<unsigned long long>(rejected.undocumented()));
+    }
+    if (can_session->can().late_ticks() > 0) {
+      std::fprintf(stderr, "CAN session: %llu ticks started more than a period late\n",
+                   static_cast<unsigned long long>(can_session->can().late_ticks()));
+    }
+    if (can_session->can().skipped_ticks() > 0) {
+      std::fprintf(stderr, "CAN session: %llu periods skipped to catch up with the bus clock\n",
+                   static_cast<unsigned long long>(can_session->can().skipped_ticks()));
+    }
+  }
   const SessionSummary s = summary.finish();
   std::printf("%s", format_summary(s).c_str());
   if (!opt.summary_json_file.empty()) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/control_loop.hpp"
+#include "telemetry/telemetry_config.hpp"
 
 namespace stance::app {
 
@@ -14,6 +15,7 @@ struct RunOptions {
   std::uint64_t seed = 1;
   std::optional<double> duration_s;  // default: the built-in session's length
   StimulationMode stimulation = StimulationMode::feedback;
+  double gain_scale = 1.0;  // multiplies every PID gain, as stance trial --gain-scale
   bool walker = true;
   bool paced = false;
   bool interactive = false;
@@ -21,6 +23,13 @@ struct RunOptions {
   std::string record_file;
   std::string summary_json_file;
   bool quiet = false;  // no per-second status lines
+  // "sim": the simulated subject in-process; "can": CAN devices (hardware, or stance-devsim)
+  // on the SocketCAN interface can_if, paced in real time by the bus clock.
+  std::string drivers = "sim";
+  std::string can_if = "vcan0";
+  // Telemetry over DDS (issue 5): published by default; --no-telemetry, --domain,
+  // --telemetry-config, --security, --allow-remote-commands.
+  telemetry::TelemetryOverrides telemetry;
 };
 
 // Returns the process exit code; prints errors to stderr.

@@ -20,6 +20,10 @@ class Session {
   // Whether the subject fell: a simulation knows; hardware reports no such thing (the
   // harness and the staff catch a fall), so the default is "not known to have fallen".
   virtual bool subject_fell() const { return false; }
+  // Whether the drivers talk to devices (CAN: hardware or stance-devsim) rather than to an
+  // in-process simulated subject. Simulated-driver fault injection must be refused then: the
+  // faults of a real bus are injected at the devices (stance-devsim --fault), not here.
+  virtual bool real_drivers() const { return false; }
 };
 
 }  // namespace stance::app

@@ -22,7 +22,15 @@ SimSession::SimSession(const config::Profile& profile, const sim::SimOptions& si
   if (drivers_.bring_up(error) != drivers::IoResult::ok) {
     throw std::runtime_error("simulated drivers failed to start: " + error);
   }
-  loop_ = std::make_unique<ControlLoop>(profile, drivers_, loop_options);
+  // The frozen-sensor checks expect sensor noise (safety/sensor_checks.hpp): a simulation run
+  // with its noise switched off would trip them, so they are off with it.
+  LoopOptions options = loop_options;
+  if (sim_options.sensor_noise_scale == 0.0) {
+    options.safety.plates.frozen_samples = 0;
+    options.safety.walker.frozen_samples = 0;
+    options.safety.joints.frozen_samples = 0;
+  }
+  loop_ = std::make_unique<ControlLoop>(profile, drivers_, options);
 }
 
 const TickRecord& SimSession::step(const std::optional<states::Command>& command) {

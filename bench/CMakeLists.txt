@@ -7,6 +7,16 @@ target_link_libraries(bench_control PRIVATE stance_control benchmark::benchmark 
 add_executable(bench_app bench_app.cpp)
 target_link_libraries(bench_app PRIVATE stance_app benchmark::benchmark stance_warnings)
 
+# Telemetry's cost on the control thread: tick + offer with 0 and 4 stance-monitor processes.
+# Run under scripts/netns-run so its DDS traffic stays off the network.
+if(TARGET stance_telemetry_publisher)
+  add_executable(bench_telemetry bench_telemetry.cpp)
+  target_link_libraries(bench_telemetry PRIVATE
+    stance_telemetry_publisher stance_app benchmark::benchmark stance_warnings)
+  target_compile_definitions(bench_telemetry PRIVATE STANCE_MONITOR="$<TARGET_FILE:stance-monitor>")
+  add_dependencies(bench_telemetry stance-monitor)
+endif()
+
 # The simulated subject: one physics step, and 60 s of standing in 10 ms ticks.
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE stance_sim stance_config benchmark::benchmark stance_warnings)

@@ -2,6 +2,7 @@
 // Per-channel stimulation values at the stimulator edge: PW is a whole number of µs and
 // amplitude is in mA (design.md, "Frames, units, names").
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/time.hpp"
@@ -20,6 +21,7 @@ struct ChannelStatus {
 struct StimulatorStatus {
   std::vector<ChannelStatus> channels;  // one per configured channel, in profile order
   bool device_error = false;
+  std::string device_error_reason;  // what the device or its driver says is wrong, if known
   Nanos stamp = 0;
 };
 

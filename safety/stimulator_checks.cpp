@@ -63,8 +63,11 @@ std::string StimulatorChecks::disagreement(const StimulatorStatus& status,
 void StimulatorChecks::run(const StimulatorStatus& status, const CheckContext& ctx,
                            SafetyFlags& flags) {
   const Nanos now = ctx.now;
-  flags.update(FlagId::stimulator_device_error, status.device_error, now,
-               [] { return std::string("stimulator reports a device error"); });
+  flags.update(FlagId::stimulator_device_error, status.device_error, now, [&status] {
+    return status.device_error_reason.empty()
+               ? std::string("stimulator reports a device error")
+               : "stimulator reports a device error: " + status.device_error_reason;
+  });
 
   const bool applied_nonzero = std::any_of(status.channels.begin(), status.channels.end(),
                                            [](const ChannelStatus& c) { return c.applied_pw_us > 0; });

@@ -10,7 +10,7 @@ function(stance_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(sub core config control safety states protocol drivers sim app)
+foreach(sub core config control safety states protocol drivers sim app vm scenarios telemetry telemetry_display)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()

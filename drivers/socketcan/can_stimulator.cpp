@@ -218,6 +218,7 @@ drivers::IoResult CanStimulator::do_read(StimulatorStatus& status) {
   status.stamp = newest;
   const std::string why = trust_problem();
   status.device_error = !why.empty();
+  status.device_error_reason = why;
   if (status.device_error) {
     set_error(std::string(device_name()) + ": " + why);
     return drivers::IoResult::error;

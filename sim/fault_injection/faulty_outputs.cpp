@@ -54,7 +54,10 @@ drivers::IoResult FaultyStimulator::do_read(StimulatorStatus& status) {
   const Nanos now = world_.now();
   for (const FaultSpec& f : faults_) {
     if (!f.active_at(now)) continue;
-    if (f.mode == Mode::status_error && !f.target.channel) status.device_error = true;
+    if (f.mode == Mode::status_error && !f.target.channel) {
+      status.device_error = true;
+      status.device_error_reason = "injected status error";
+    }
     for (ChannelStatus& c : status.channels) {
       if (!hits(f, c.channel)) continue;
       switch (f.mode) {
