@@ -153,7 +153,13 @@ class World {
   BodyPose pose_of(const SagittalState& sag, const CoronalState& cor, Vec3 walker_force) const;
   // The standing posture the current stimulation holds with the CoP on the target (or as close
   // as the subject gets it) and the arms carrying their steady load (returned in walker_hold).
-  BodyPose solve_standing_pose(Vec2& walker_hold) const;
+  // scan_steps: arm forces tried per side of zero when the target cannot be met exactly
+  // (fine for the posture the subject settles in; coarse for the re-solves during a rise,
+  // which only steer a kinematic blend and must stay cheap: stance-devsim runs them in real
+  // time, on an emulated CPU in the VM test).
+  static constexpr int kFineScanSteps = 20;
+  static constexpr int kCoarseScanSteps = 4;
+  BodyPose solve_standing_pose(Vec2& walker_hold, int scan_steps = kFineScanSteps) const;
   struct WalkerErrors {
     Vec2 error, rate, cop;
   };

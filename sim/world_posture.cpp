@@ -23,11 +23,10 @@ constexpr double kBaseOfSupportMarginM = 0.05;  // the subject keeps clear of th
 constexpr double kMaxLegLeanRad = 0.2;
 constexpr double kMaxHatPitchRad = 0.5;
 constexpr double kMaxSwayRad = 0.15;
-constexpr int kScanSteps = 20;  // per side of zero, when the target cannot be met exactly
 
 }  // namespace
 
-BodyPose World::solve_standing_pose(Vec2& walker_hold) const {
+BodyPose World::solve_standing_pose(Vec2& walker_hold, int scan_steps) const {
   const Vec2 target{mm_to_m(target_mm_.x), mm_to_m(target_mm_.y)};
   const bool walker = options_.walker;
   const double support = walker ? ue_.support_n() : 0.0;
@@ -64,8 +63,8 @@ BodyPose World::solve_standing_pose(Vec2& walker_hold) const {
       // Out of reach: scan the arms' force and keep the static posture whose CoP comes
       // closest to the target.
       double best = std::numeric_limits<double>::infinity();
-      for (int i = -kScanSteps; i <= kScanSteps; ++i) {
-        const double fx = cap * i / kScanSteps;
+      for (int i = -scan_steps; i <= scan_steps; ++i) {
+        const double fx = cap * i / scan_steps;
         std::array<double, 2> x{lean, lean};
         const auto at_force = [&](const std::array<double, 2>& y) -> std::array<double, 2> {
           const Dynamics d = statics(y[0], y[1], fx);
@@ -115,8 +114,8 @@ BodyPose World::solve_standing_pose(Vec2& walker_hold) const {
     if (!cor_ok) {
       const double room = std::sqrt(std::max(0.0, cap * cap - sag[2] * sag[2]));
       double best = std::numeric_limits<double>::infinity();
-      for (int i = -kScanSteps; i <= kScanSteps; ++i) {
-        const double fy = room * i / kScanSteps;
+      for (int i = -scan_steps; i <= scan_steps; ++i) {
+        const double fy = room * i / scan_steps;
         std::array<double, 1> x{0.0};
         const auto at_force = [&](const std::array<double, 1>& y) -> std::array<double, 1> {
           return {cor_statics(y[0], fy).sway_accel};

@@ -16,7 +16,8 @@ namespace {
 
 constexpr std::size_t kR = static_cast<std::size_t>(Side::right);
 constexpr std::size_t kL = static_cast<std::size_t>(Side::left);
-constexpr Nanos kResolveEvery = from_ms(50);  // re-solve the standing posture during a rise
+// Re-solve the standing posture during a rise (coarsely: it steers a kinematic blend).
+constexpr Nanos kResolveEvery = from_ms(100);
 
 std::size_t j(Joint joint) { return static_cast<std::size_t>(joint); }
 
@@ -37,7 +38,7 @@ void World::begin_rise(Nanos now, Nanos duration) {
   transfer_.start = physics_time_;
   transfer_.duration = duration;
   transfer_.from = phase_ == SubjectPhase::lowering ? pose_ : seated_pose();
-  transfer_.to = solve_standing_pose(transfer_.walker_hold_n);
+  transfer_.to = solve_standing_pose(transfer_.walker_hold_n, kCoarseScanSteps);
   transfer_.solved_at = physics_time_;
   phase_ = SubjectPhase::rising;
   pose_ = transfer_.from;
@@ -66,7 +67,7 @@ void World::begin_sit(Nanos now, Nanos duration) {
 void World::step_transfer(Nanos t) {
   if (transfer_.kind == TransferKind::rise && t - transfer_.solved_at >= kResolveEvery) {
     // The stimulation ramps up during the rise: aim for what it will hold now.
-    transfer_.to = solve_standing_pose(transfer_.walker_hold_n);
+    transfer_.to = solve_standing_pose(transfer_.walker_hold_n, kCoarseScanSteps);
     transfer_.solved_at = t;
   }
   const double s = smoothstep(static_cast<double>(t - transfer_.start) /

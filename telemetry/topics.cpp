@@ -4,6 +4,17 @@ namespace stance::telemetry {
 
 using namespace eprosima::fastdds::dds;
 
+namespace {
+
+// Reliable writers announce what they hold every 100 ms instead of Fast DDS's default 3 s:
+// a monitor that joins late, or a sample lost on a loaded machine, is repaired within a
+// tenth of a second instead of seconds (the writers carry a few samples a second).
+void fast_repair(DataWriterQos& q) {
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+}
+
+}  // namespace
+
 DataWriterQos telemetry_writer_qos() {
   DataWriterQos q = DATAWRITER_QOS_DEFAULT;
   q.reliability().kind = BEST_EFFORT_RELIABILITY_QOS;
@@ -28,6 +39,7 @@ DataWriterQos latched_writer_qos(int depth) {
   q.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
   q.history().kind = KEEP_LAST_HISTORY_QOS;
   q.history().depth = depth;
+  fast_repair(q);
   return q;
 }
 
@@ -46,6 +58,7 @@ DataWriterQos command_writer_qos() {
   q.durability().kind = VOLATILE_DURABILITY_QOS;
   q.history().kind = KEEP_LAST_HISTORY_QOS;
   q.history().depth = 16;
+  fast_repair(q);
   return q;
 }
 

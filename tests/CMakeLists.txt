@@ -8,6 +8,9 @@ function(stance_add_test name)
   target_compile_definitions(${name} PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              STANCE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  if("threads" IN_LIST T_LABELS)
+    set_property(GLOBAL APPEND PROPERTY STANCE_THREADS_TESTS ${name})
+  endif()
 endfunction()
 
 foreach(sub core config control safety states protocol drivers sim app vm scenarios telemetry telemetry_display)
@@ -15,3 +18,8 @@ foreach(sub core config control safety states protocol drivers sim app vm scenar
     add_subdirectory(${sub})
   endif()
 endforeach()
+
+# The executables of the tests labelled `threads`: all that the ThreadSanitizer stage of
+# scripts/test builds (cmake --build build-tsan --target threads_tests).
+get_property(stance_threads_tests GLOBAL PROPERTY STANCE_THREADS_TESTS)
+add_custom_target(threads_tests DEPENDS ${stance_threads_tests})

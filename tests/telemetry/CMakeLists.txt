@@ -6,6 +6,12 @@ stance_add_test(test_telemetry_unit
   LIBS stance_telemetry
   LABELS unit)
 
+# The control loop -> publisher queue with real threads; also under ThreadSanitizer.
+stance_add_test(test_telemetry_queue
+  SOURCES test_spsc_ring.cpp
+  LIBS stance_warnings
+  LABELS threads)
+
 # A paced simulated session publishing telemetry: the publisher process the monitors watch.
 add_executable(telemetry_test_publisher test_publisher_main.cpp)
 target_link_libraries(telemetry_test_publisher PRIVATE

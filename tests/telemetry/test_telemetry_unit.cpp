@@ -1,15 +1,13 @@
-// Unit tests of the telemetry room's pure parts: sequence-gap counting, the SPSC ring, the
+// Unit tests of the telemetry room's pure parts: sequence-gap counting, the
 // [telemetry] config and its rules, and the conversions to the IDL types. No DDS traffic.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include "config/load.hpp"
 #include "telemetry/convert.hpp"
 #include "telemetry/monitor_stats.hpp"
-#include "telemetry/spsc_ring.hpp"
 #include "telemetry/telemetry_config.hpp"
 #include "telemetry/telemetry_csv.hpp"
 
@@ -77,64 +75,6 @@ TEST(SequenceTracker, NothingReceivedIsNoLoss) {
   EXPECT_TRUE(t.to_json()["first_seq"].is_null());
 }
 
-// --- SpscRing --------------------------------------------------------------------------
-
-TEST(SpscRing, FullRingRefusesAndKeepsOrder) {
-  SpscRing<int> r(3, 0);
-  EXPECT_TRUE(r.try_push(1));
-  EXPECT_TRUE(r.try_push(2));
-  EXPECT_TRUE(r.try_push(3));
-  EXPECT_FALSE(r.try_push(4));  // full: refused at once
-  int v = 0;
-  ASSERT_TRUE(r.try_pop(v));
-  EXPECT_EQ(v, 1);
-  EXPECT_TRUE(r.try_push(4));
-  for (int expected : {2, 3, 4}) {
-    ASSERT_TRUE(r.try_pop(v));
-    EXPECT_EQ(v, expected);
-  }
-  EXPECT_FALSE(r.try_pop(v));
-  EXPECT_TRUE(r.empty());
-}
-
-TEST(SpscRing, ConcurrentProducerAndConsumerLoseAndReorderNothing) {
-  // The producer retries refused pushes, so every value must come out, once, in order.
-  SpscRing<std::uint64_t> r(16, 0);
-  constexpr std::uint64_t kCount = 200000;
-  std::uint64_t refused = 0;
-  std::thread producer([&] {
-    for (std::uint64_t i = 1; i <= kCount; ++i) {
-      while (!r.try_push(i)) ++refused;
-    }
-  });
-  std::uint64_t expected = 1;
-  std::uint64_t out_of_order = 0;
-  std::uint64_t v = 0;
-  while (expected <= kCount) {
-    if (!r.try_pop(v)) continue;
-    if (v != expected) ++out_of_order;
-    expected = v + 1;
-  }
-  producer.join();
-  EXPECT_EQ(out_of_order, 0u);
-  EXPECT_EQ(expected, kCount + 1);
-  EXPECT_TRUE(r.empty());
-}
-
-TEST(SpscRing, AssignsIntoPreallocatedSlots) {
-  // A vector slot of the right size keeps its buffer across pushes: no allocation per push.
-  SpscRing<std::vector<int>> r(2, std::vector<int>(8, 0));
-  std::vector<int> v(8, 7);
-  std::vector<int> out(8, 0);
-  ASSERT_TRUE(r.try_push(v));
-  ASSERT_TRUE(r.try_pop(out));
-  const int* buffer_before = out.data();
-  v.assign(8, 9);
-  ASSERT_TRUE(r.try_push(v));
-  ASSERT_TRUE(r.try_pop(out));
-  EXPECT_EQ(out.data(), buffer_before);
-  EXPECT_EQ(out[3], 9);
-}
 
 // --- Config ----------------------------------------------------------------------------
 

@@ -43,3 +43,7 @@ add_test(NAME vm_socketcan
 # 77 = QEMU cannot run here (reason printed); CI refuses that skip (scripts/test).
 set_tests_properties(vm_socketcan PROPERTIES
   LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+if(STANCE_VM_SESSIONS)
+  # Two vCPUs: stance and stance-devsim each get one (under one, devsim starves).
+  set_tests_properties(vm_socketcan PROPERTIES ENVIRONMENT "STANCE_VM_SMP=2")
+endif()

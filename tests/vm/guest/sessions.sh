@@ -8,6 +8,18 @@ session_commands=/tmp/session.cmd
 printf '1 stand\n8 pull FO 3\n13 pull RI 3\n18 sit\n' > "$session_commands"
 session_seed=3
 
+# Timing under TCG. One emulated vCPU per process runs ~20x slower than the host, and the
+# simulated subject's posture solves at the start and end of a rise stall stance-devsim for a
+# few hundred ms. At the shipped limits (a sensor is stale after 100 ms, the watchdog fires
+# 100 ms late, a tick may take one period) the safety layer faults in the first second of the
+# rise, correctly. These sessions test the CAN protocol end to end on a real kernel stack, so
+# they run with the guest's copy of config/safety.toml relaxed to 0.5 s / 0.5 s / 5 periods;
+# the shipped limits are tested on the host (tests/safety, config/scenarios).
+sed -i 's/^stale_timeout_s = 0\.1$/stale_timeout_s = 0.5/;
+        s/^watchdog_margin_s = 0\.1 /watchdog_margin_s = 0.5 /;
+        s/^overrun_period_fraction = 1\.0 /overrun_period_fraction = 5.0 /' \
+  "$STANCE_CONFIG_DIR/safety.toml"
+
 # run_logged NAME COMMAND...: runs COMMAND with stdout+stderr in /tmp/NAME.out, which is
 # printed (so a failure shows why); the status is COMMAND's.
 run_logged() {
