@@ -22,6 +22,11 @@ struct StimulatorStatus {
   std::vector<ChannelStatus> channels;  // one per configured channel, in profile order
   bool device_error = false;
   std::string device_error_reason;  // what the device or its driver says is wrong, if known
+  // Which write the applied values answer, counted back from the newest write: 0 = the newest,
+  // 1 = the one before, ... A device that echoes the sequence of the command it applied (the
+  // CAN stimulator's TPDO2) says so; -1 = unknown (the check then accepts the newest or the
+  // one before, one tick of latency).
+  int readback_age = -1;
   Nanos stamp = 0;
 };
 

@@ -16,15 +16,21 @@ StimulatorChecks::StimulatorChecks(const SafetyConfig& config, const config::Pro
 }
 
 void StimulatorChecks::note_written(const SafeStimCommand& command) {
-  // Swap rather than copy into a fresh vector: both buffers keep their capacity.
-  before_last_.swap(last_);
-  last_.assign(command.channels().begin(), command.channels().end());
-  written_ = std::min(written_ + 1, 2);
+  // Assign into the ring's slots: once every slot has been used, no write allocates.
+  newest_ = (newest_ + 1) % kHistory;
+  history_[static_cast<std::size_t>(newest_)].assign(command.channels().begin(),
+                                                     command.channels().end());
+  written_ = std::min(written_ + 1, kHistory);
+}
+
+const std::vector<ChannelCommand>& StimulatorChecks::written_ago(int age) const {
+  return history_[static_cast<std::size_t>((newest_ - age + kHistory) % kHistory)];
 }
 
 bool StimulatorChecks::last_written_nonzero() const {
-  return written_ > 0 &&
-         std::any_of(last_.begin(), last_.end(), [](const ChannelCommand& c) { return c.pw_us > 0; });
+  if (written_ == 0) return false;
+  const std::vector<ChannelCommand>& last = written_ago(0);
+  return std::any_of(last.begin(), last.end(), [](const ChannelCommand& c) { return c.pw_us > 0; });
 }
 
 std::string StimulatorChecks::channel_label(std::size_t i, int channel) const {
@@ -76,7 +82,8 @@ void StimulatorChecks::run(const StimulatorStatus& status, const CheckContext& c
   std::size_t bad = status.channels.size();
   for (std::size_t i = 0; i < status.channels.size() && bad == status.channels.size(); ++i) {
     const ChannelState st = status.channels[i].state;
-    const bool commanded = written_ > 0 && i < last_.size() && last_[i].pw_us > 0;
+    const bool commanded =
+        written_ > 0 && i < written_ago(0).size() && written_ago(0)[i].pw_us > 0;
     if (st == ChannelState::electrode_error || st == ChannelState::output_error ||
         (st == ChannelState::off && commanded)) {
       bad = i;
@@ -101,8 +108,24 @@ void StimulatorChecks::run(const StimulatorStatus& status, const CheckContext& c
     flags.lower(FlagId::stimulator_readback_mismatch);
     return;
   }
-  std::string why = disagreement(status, last_);
-  if (!why.empty() && written_ > 1 && disagreement(status, before_last_).empty()) why.clear();
+  // Compare with the write the values answer: the one the device names (a CAN stimulator
+  // echoes its command sequence, so a late status on a busy bus is still compared with the
+  // command it reflects), else the newest. Its neighbours are accepted too: the values and the
+  // echo travel in different frames and one may be a SYNC ahead of the other, and a device
+  // that names nothing may lag one tick.
+  const int age = status.readback_age >= 0 ? status.readback_age : 0;
+  if (age >= written_) {
+    // It answers a write from before this monitor's record (bring-up): nothing to compare.
+    flags.lower(FlagId::stimulator_readback_mismatch);
+    return;
+  }
+  std::string why = disagreement(status, written_ago(age));
+  for (const int other : {age + 1, age - 1}) {
+    if (why.empty()) break;
+    if (other >= 0 && other < written_ && disagreement(status, written_ago(other)).empty()) {
+      why.clear();
+    }
+  }
   flags.update(FlagId::stimulator_readback_mismatch, !why.empty(), now, [&] { return why; });
 }
 

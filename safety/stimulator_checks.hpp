@@ -10,6 +10,7 @@
 // allowing a stimulator one tick of latency, the one before. While seated with the output at
 // zero, channel and channel-map problems are pre-stand failures instead (safety/pre_stand.hpp):
 // nothing is being stimulated, and `stand` is refused with the reason.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -39,10 +40,16 @@ class StimulatorChecks {
   std::string disagreement(const StimulatorStatus& status,
                            const std::vector<ChannelCommand>& c) const;
 
+  // The command written `age` writes ago (0 = the newest); age < written_.
+  const std::vector<ChannelCommand>& written_ago(int age) const;
+
   const SafetyConfig& config_;
   std::vector<std::string> muscle_names_;  // profile order
-  std::vector<ChannelCommand> last_, before_last_;
-  int written_ = 0;  // commands noted so far, up to 2
+  // The last kHistory commands written, a ring (the CAN stimulator's sequence is mod 16).
+  static constexpr int kHistory = 16;
+  std::array<std::vector<ChannelCommand>, kHistory> history_;
+  int newest_ = 0;   // index of the newest write in history_
+  int written_ = 0;  // commands noted so far, up to kHistory
   Nanos last_status_stamp_ = -1;
   bool have_status_ = false;
 };

@@ -66,6 +66,14 @@ std::string ipv4_of(const std::string& interface) {
 dds::DomainParticipantQos participant_qos(const ParticipantConfig& config) {
   dds::DomainParticipantQos q = dds::PARTICIPANT_QOS_DEFAULT;
   q.name(config.name);
+  // A participant repeats its announcement every second instead of Fast DDS's 3 s, and makes
+  // its first ten 100 ms apart: a monitor that joins while stance runs finds it within about
+  // a second even when a first announcement is lost on a loaded machine.
+  auto& discovery = q.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
+  discovery.leaseDuration = eprosima::fastrtps::Duration_t(10, 0);
+  discovery.initial_announcements.count = 10;
+  discovery.initial_announcements.period = eprosima::fastrtps::Duration_t(0, 100'000'000);
   auto& transport = q.transport();
   switch (config.transport) {
     case Transport::builtin:

@@ -85,6 +85,7 @@ drivers::IoResult CanStimulator::on_activate() {
     return drivers::IoResult::error;
   }
   state_seen_ = false;  // only what the stimulator says once started counts
+  written_since_start_ = false;
   active_since_ = master_.now();
   return drivers::IoResult::ok;
 }
@@ -142,6 +143,7 @@ drivers::IoResult CanStimulator::do_write(const safety::SafeStimCommand& command
     return drivers::IoResult::error;
   }
   sequence_ = (sequence_ + 1) & 0x0F;
+  written_since_start_ = true;
   return drivers::IoResult::ok;
 }
 
@@ -216,6 +218,11 @@ drivers::IoResult CanStimulator::do_read(StimulatorStatus& status) {
     if (readback_at_[i] > newest) newest = readback_at_[i];
   }
   status.stamp = newest;
+  // TPDO2 echoes the sequence of the last command the stimulator accepted: how many writes
+  // back that is (mod 16), so the readback check compares with the command it reflects.
+  status.readback_age = state_seen_ && written_since_start_
+                            ? ((sequence_ - 1 - state_.last_sequence) & 0x0F)
+                            : -1;
   const std::string why = trust_problem();
   status.device_error = !why.empty();
   status.device_error_reason = why;

@@ -54,7 +54,8 @@ class CanStimulator final : public drivers::Stimulator {
   NetworkLayout layout_;
   NodeLink link_;
   SdoChannel sdo_;
-  int sequence_ = 0;
+  int sequence_ = 0;               // of the next command write, mod 16
+  bool written_since_start_ = false;  // a command was written since activation
   std::uint64_t frames_sent_ = 0;
 
   std::vector<stim::ChannelReadback> readback_;  // index: channel number - 1

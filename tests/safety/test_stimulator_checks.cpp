@@ -1,4 +1,6 @@
 // The stimulator's reports against what was written: device and channel errors, readback.
+#include <optional>
+
 #include "fixtures.hpp"
 #include "safety/interlock.hpp"
 #include "safety/stimulator_checks.hpp"
@@ -55,6 +57,48 @@ TEST_F(StimulatorCheckTest, OneTickOfLatencyIsAllowedTwoAreNot) {
   ASSERT_TRUE(flags[FlagId::stimulator_readback_mismatch].raised);
   EXPECT_EQ(flags[FlagId::stimulator_readback_mismatch].why,
             "stimulator channel 13 (r_gs) applied 30 us, commanded 36 us");
+}
+
+// A stimulator that echoes the sequence of the command it applied (the CAN stimulator's
+// TPDO2) may answer late on a busy bus: its readback is compared with the command it names,
+// not taken for a mismatch with the newest one; a wrong value at the named command still is.
+TEST_F(StimulatorCheckTest, AReadbackNamingItsCommandIsComparedWithThatCommand) {
+  std::vector<SafeStimCommand> sent;
+  const auto ramp_step = [&](int i, int age, std::optional<double> wrong_pw) {
+    t += kTick;
+    s.stim.stamp = t;
+    if (static_cast<int>(sent.size()) > age) {
+      s.apply(sent[sent.size() - 1 - static_cast<std::size_t>(age)]);
+      if (wrong_pw) s.stim.channels[0].applied_pw_us = static_cast<int>(*wrong_pw);
+      s.stim.readback_age = age;
+    }
+    check(standing_at(t));
+    InterlockContext ctx;
+    ctx.now = t;
+    const std::vector<double> pw{10.0 + 2.0 * i, 40.0};
+    sent.push_back(interlock.apply(pw, ctx));
+    checks.note_written(sent.back());
+  };
+  for (int i = 0; i < 12; ++i) ramp_step(i, 5, std::nullopt);
+  EXPECT_FALSE(flags[FlagId::stimulator_readback_mismatch].raised)
+      << flags[FlagId::stimulator_readback_mismatch].why;
+
+  // The same late values, had the device not named their command, are a mismatch.
+  t += kTick;
+  s.stim.stamp = t;
+  s.stim.readback_age = -1;
+  check(standing_at(t));
+  EXPECT_TRUE(flags[FlagId::stimulator_readback_mismatch].raised);
+
+  ramp_step(12, 5, std::nullopt);  // named again: agrees, the flag's cause is gone
+  EXPECT_FALSE(flags[FlagId::stimulator_readback_mismatch].raised);
+
+  // Named, but not what that command asked for.
+  ramp_step(13, 5, 99.0);
+  ASSERT_TRUE(flags[FlagId::stimulator_readback_mismatch].raised);
+  EXPECT_NE(flags[FlagId::stimulator_readback_mismatch].why.find("applied 99 us"),
+            std::string::npos)
+      << flags[FlagId::stimulator_readback_mismatch].why;
 }
 
 TEST_F(StimulatorCheckTest, AmplitudeThatDisagreesIsAMismatch) {

@@ -83,17 +83,31 @@ TEST(TelemetryPublisherInProcess, AcceptedSamplesArriveNumberedAndDropsAreCounte
   states::Event e;
   e.kind = states::Event::Kind::refused;
   e.why = {states::ReasonCode::refused_seated, "seated"};
+  // Warm up, paced, until the subscriber receives telemetry: the writer sees the match before
+  // the reader does, and best-effort samples sent before the reader's side matches are gone.
+  std::uint64_t warmup = 0;
+  const auto warm_until = std::chrono::steady_clock::now() + 30s;
+  while (std::chrono::steady_clock::now() < warm_until) {
+    {
+      std::lock_guard lock(r.mutex);
+      if (r.telemetry.received() > 0) break;
+    }
+    rec.t = from_ms(static_cast<std::int64_t>(warmup));
+    rec.tick = warmup++;
+    publisher.offer(rec, decision, {});
+    std::this_thread::sleep_for(1ms);
+  }
   constexpr int kTicks = 20000;
   for (int i = 0; i < kTicks; ++i) {
-    rec.t = from_ms(i);
-    rec.tick = static_cast<std::uint64_t>(i);
+    rec.t = from_ms(static_cast<std::int64_t>(warmup) + i);
+    rec.tick = warmup + static_cast<std::uint64_t>(i);
     if (i == kTicks / 2) decision.state = states::State::stand;  // one state change
     const bool with_event = i % 1000 == 0;
     publisher.offer(rec, decision, with_event ? std::span<const states::Event>(&e, 1)
                                               : std::span<const states::Event>());
   }
   const PublisherStats s = publisher.shutdown();
-  EXPECT_EQ(s.offered, static_cast<std::uint64_t>(kTicks));
+  EXPECT_EQ(s.offered, warmup + static_cast<std::uint64_t>(kTicks));
   EXPECT_EQ(s.published + s.dropped, s.offered);
   EXPECT_GT(s.published, 0u);
   EXPECT_EQ(s.write_failures, 0u);
@@ -101,11 +115,17 @@ TEST(TelemetryPublisherInProcess, AcceptedSamplesArriveNumberedAndDropsAreCounte
   EXPECT_EQ(s.events_dropped, 0u);
   EXPECT_EQ(s.states_published, 2u);  // sit (first offer), then stand
 
+  // Reliable topics arrive whole; best-effort telemetry may lose samples, its last one too.
   ASSERT_TRUE(eventually([&] {
     std::lock_guard lock(r.mutex);
     return r.event_reasons.size() == 20 && r.states.size() == 2 && !r.subject.empty() &&
-           r.telemetry.last() == s.published;
-  }));
+           r.telemetry.received() > 0;
+  })) << [&] {
+    std::lock_guard lock(r.mutex);
+    return "events " + std::to_string(r.event_reasons.size()) + " of 20, states " +
+           std::to_string(r.states.size()) + " of 2, profile " + (r.subject.empty() ? "no" : "yes") +
+           ", telemetry received " + std::to_string(r.telemetry.received());
+  }();
   std::lock_guard lock(r.mutex);
   std::printf("offered %llu, dropped %llu, published %llu, received %llu, lost %llu\n",
               static_cast<unsigned long long>(s.offered),
@@ -116,7 +136,9 @@ TEST(TelemetryPublisherInProcess, AcceptedSamplesArriveNumberedAndDropsAreCounte
   EXPECT_EQ(r.subject, profile.subject.name);
   EXPECT_EQ(r.states, (std::vector<std::string>{"sit", "stand"}));
   EXPECT_EQ(r.event_reasons.front(), "refused_seated");
-  EXPECT_EQ(*r.telemetry.first(), 1u);
+  EXPECT_GE(*r.telemetry.first(), 1u);  // numbered from 1
+  EXPECT_LE(*r.telemetry.last(), s.published);
+  EXPECT_LE(r.telemetry.received() + r.telemetry.lost(), s.published);
   EXPECT_FALSE(r.dropped_decreased);
   EXPECT_LE(r.max_dropped, s.dropped);
 }

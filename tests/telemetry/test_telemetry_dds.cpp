@@ -153,7 +153,9 @@ TEST(Telemetry, LateMonitorGetsCurrentStateProfileAndRecentEvents) {
   ASSERT_TRUE(publisher.wait_for_output("READY", 30s)) << publisher.err();
   // By 7 s: stand at 0.2 s, its ramp over at 3.2 s, refused stands from 4 s on: > 5 events.
   std::this_thread::sleep_for(7s);
-  Process monitor(monitor_args(2.0), dir / "monitor");
+  // 4 s: discovery on a loaded machine (CI runs other tests beside this one) can take a few
+  // announcement periods; the publisher runs to 14 s.
+  Process monitor(monitor_args(4.0), dir / "monitor");
   ASSERT_EQ(monitor.wait_or_kill(60s), 0) << monitor.err();
   publisher.signal(SIGTERM);
   ASSERT_EQ(publisher.wait_or_kill(60s), 0) << publisher.err();
