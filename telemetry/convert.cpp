@@ -14,7 +14,8 @@ template <std::size_t N>
 void assign(eprosima::fastrtps::fixed_string<N>& out, std::string_view s) {
   char buffer[N + 1];
   const std::size_t n = std::min(s.size(), N);
-  std::memcpy(buffer, s.data(), n);
+  // An empty view may carry a null pointer, which memcpy must not be given even for 0 bytes.
+  if (n > 0) std::memcpy(buffer, s.data(), n);
   buffer[n] = '\0';
   out = static_cast<const char*>(buffer);
 }

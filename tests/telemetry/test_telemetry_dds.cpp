@@ -98,9 +98,9 @@ void run_rate_test(double rate_hz, const std::string& name) {
   std::this_thread::sleep_for(1s);  // the last samples in flight
   monitor.signal(SIGTERM);
   ASSERT_EQ(monitor.wait_or_kill(60s), 0) << monitor.err();
-  const json s = tagged_json(monitor.out(), "SUMMARY");
-  const json p = tagged_json(publisher.out(), "PUBLISHER");
-  const json& t = s["telemetry"];
+  json s = tagged_json(monitor.out(), "SUMMARY");
+  json p = tagged_json(publisher.out(), "PUBLISHER");
+  json& t = s["telemetry"];
   std::printf("%.0f Hz: monitor %s\n         publisher %s\n", rate_hz, s.dump().c_str(),
               p.dump().c_str());
   ::testing::Test::RecordProperty("telemetry_received", t["received"].get<int>());
@@ -159,7 +159,7 @@ TEST(Telemetry, LateMonitorGetsCurrentStateProfileAndRecentEvents) {
   ASSERT_EQ(monitor.wait_or_kill(60s), 0) << monitor.err();
   publisher.signal(SIGTERM);
   ASSERT_EQ(publisher.wait_or_kill(60s), 0) << publisher.err();
-  const json s = tagged_json(monitor.out(), "SUMMARY");
+  json s = tagged_json(monitor.out(), "SUMMARY");
   std::printf("late monitor: %s\n", s.dump().c_str());
   EXPECT_TRUE(s["profile_received"].get<bool>());
   EXPECT_EQ(s["profile_subject"], "S1");
@@ -186,7 +186,7 @@ TEST(Telemetry, MonitorAnnouncesAFaultAsItHappens) {
   monitor.signal(SIGINT);
   ASSERT_EQ(monitor.wait_or_kill(60s), 0) << monitor.err();
   const std::string out = monitor.out();
-  const json s = tagged_json(out, "SUMMARY");
+  json s = tagged_json(out, "SUMMARY");
   EXPECT_NE(out.find("*** FAULT ***"), std::string::npos) << out;
   EXPECT_GE(s["faults"].get<int>(), 1);
   EXPECT_EQ(s["last_state"], "fault");
@@ -204,7 +204,7 @@ TEST(Telemetry, StanceRunPublishesByDefault) {
   std::this_thread::sleep_for(1s);
   monitor.signal(SIGTERM);
   ASSERT_EQ(monitor.wait_or_kill(60s), 0) << monitor.err();
-  const json s = tagged_json(monitor.out(), "SUMMARY");
+  json s = tagged_json(monitor.out(), "SUMMARY");
   EXPECT_NE(run.err().find("telemetry: DDS domain 0"), std::string::npos) << run.err();
   EXPECT_GT(s["telemetry"]["received"].get<int>(), 100);
   EXPECT_TRUE(s["profile_received"].get<bool>());
@@ -314,8 +314,8 @@ TEST(TelemetrySecurity, PermittedCommanderChangesTheState) {
   EXPECT_NE(command.out().find("RESULT acknowledged"), std::string::npos) << command.out();
   Process monitor(monitor_args(3.0, (s.pki / "monitor").string()), s.dir / "monitor");
   ASSERT_EQ(monitor.wait_or_kill(60s), 0) << monitor.err();
-  const json m = tagged_json(monitor.out(), "SUMMARY");
-  const json p = stop_controller(s);
+  json m = tagged_json(monitor.out(), "SUMMARY");
+  json p = stop_controller(s);
   EXPECT_EQ(p["final_state"], "stand");
   EXPECT_EQ(m["last_state"], "stand");
   EXPECT_GT(m["telemetry"]["received"].get<int>(), 0);
@@ -334,8 +334,8 @@ TEST(TelemetrySecurity, ReadOnlyMonitorReceivesTelemetryButCannotCommand) {
   EXPECT_EQ(command.wait_or_kill(60s), 3) << command.out() << command.err();
   EXPECT_NE(command.out().find("RESULT not_permitted"), std::string::npos) << command.out();
   ASSERT_EQ(monitor.wait_or_kill(60s), 0) << monitor.err();
-  const json m = tagged_json(monitor.out(), "SUMMARY");
-  const json p = stop_controller(s);
+  json m = tagged_json(monitor.out(), "SUMMARY");
+  json p = stop_controller(s);
   std::printf("read-only monitor: %s\n", m.dump().c_str());
   EXPECT_GT(m["telemetry"]["received"].get<int>(), 100);
   EXPECT_LT(m["telemetry"]["loss_pct"].get<double>(), 1.0);
@@ -355,9 +355,9 @@ TEST(TelemetrySecurity, UnauthenticatedParticipantReceivesNothingAndCannotComman
   EXPECT_EQ(command.wait_or_kill(60s), 4) << command.out() << command.err();  // no_controller
   ASSERT_EQ(intruder.wait_or_kill(60s), 0) << intruder.err();
   ASSERT_EQ(witness.wait_or_kill(60s), 0) << witness.err();
-  const json in = tagged_json(intruder.out(), "SUMMARY");
-  const json w = tagged_json(witness.out(), "SUMMARY");
-  const json p = stop_controller(s);
+  json in = tagged_json(intruder.out(), "SUMMARY");
+  json w = tagged_json(witness.out(), "SUMMARY");
+  json p = stop_controller(s);
   std::printf("intruder: %s\nwitness: %s\n", in.dump().c_str(), w.dump().c_str());
   EXPECT_EQ(in["telemetry"]["received"], 0);
   EXPECT_EQ(in["state"]["received"], 0);
