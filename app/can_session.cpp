@@ -32,10 +32,42 @@ CanSession::CanSession(const config::Profile& profile, can::CanBus& bus,
   if (drivers_->bring_up(error) != drivers::IoResult::ok) {
     throw std::runtime_error("CAN devices failed to start: " + error);
   }
+  if (!options_.lockstep) await_first_samples();
   loop_ = std::make_unique<ControlLoop>(profile, drivers_->set, loop_options);
   // The first tick is the first period boundary after bring-up.
   const Nanos now = master_->now();
   first_tick_ = now <= 0 ? 0 : ((now + period_ - 1) / period_) * period_;
+}
+
+void CanSession::await_first_samples() {
+  // The control loop's stale-sample checks start with its first tick: before that, one SYNC
+  // must have been answered by every sensor, so a sensor node that is missing or slow to
+  // start fails bring-up (naming it) instead of faulting the first tick.
+  ForcePlateSample plates;
+  WalkerSample walker;
+  JointSample joints;
+  drivers_->set.force_plates->read(plates);
+  drivers_->set.walker->read(walker);
+  drivers_->set.joints->read(joints);
+  const std::uint32_t p0 = plates.left.sequence, w0 = walker.sequence, j0 = joints.sequence;
+  master_->send_sync();
+  const bool answered = master_->await(
+      [&] {
+        drivers_->set.force_plates->read(plates);
+        drivers_->set.walker->read(walker);
+        drivers_->set.joints->read(joints);
+        return plates.left.sequence != p0 && walker.sequence != w0 && joints.sequence != j0;
+      },
+      options_.first_sample_timeout);
+  if (!answered) {
+    std::string missing;
+    if (plates.left.sequence == p0) missing += " force plates";
+    if (walker.sequence == w0) missing += " walker";
+    if (joints.sequence == j0) missing += " joint angles";
+    throw std::runtime_error("CAN devices failed to start: no sample within " +
+                             std::to_string(options_.first_sample_timeout / 1'000'000) +
+                             " ms of the first SYNC from:" + missing);
+  }
 }
 
 CanSession::~CanSession() {
@@ -125,9 +157,10 @@ void CanSession::publish_after_tick(const TickRecord& rec) {
 }
 
 SocketCanSession::SocketCanSession(const config::Profile& profile, const std::string& interface,
-                                   const LoopOptions& loop_options) {
+                                   const LoopOptions& loop_options, double time_scale) {
   can::SocketCanOptions o;
   o.clock_origin = can::monotonic_now();
+  o.time_scale = time_scale;
   std::string error;
   std::unique_ptr<can::SocketCanBus> bus = can::SocketCanBus::open(interface, o, error);
   if (!bus) throw std::runtime_error(error);

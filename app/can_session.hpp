@@ -5,9 +5,10 @@
 // the stimulator's keep-alive baseline (an interlock output like every command) after it.
 //
 // Time is the bus's clock. Two ways to run:
-// - paced (stance run --drivers can): ticks at multiples of the control period on the bus
-//   clock (CLOCK_MONOTONIC), sleeping in between; after SYNC the tick waits (bounded) for the
-//   sensor sample it asked for.
+// - paced (stance run --drivers can): bring-up ends with one SYNC answered by every sensor
+//   (bounded); then ticks at multiples of the control period on the bus clock
+//   (CLOCK_MONOTONIC, slowed by --can-time-scale on an emulated rig), sleeping in between;
+//   after SYNC the tick waits (bounded) for the sensor sample it asked for.
 // - lock-step (tests over the in-process bus): `lockstep(t)` is called with each tick's time,
 //   before the tick (the devices answer SYNC) and after it (they act on the commands), so the
 //   devices advance the simulated subject exactly as SimSession does.
@@ -27,6 +28,8 @@ namespace stance::app {
 struct CanSessionOptions {
   std::function<void(Nanos)> lockstep;  // set: lock-step against in-process devices
   Nanos sample_wait = from_ms(4);       // paced: the longest a tick waits for its sample
+  // paced: bring-up sends one SYNC and waits this long for every sensor's first sample
+  Nanos first_sample_timeout = from_seconds(1.0);
   bool log_protocol_errors = true;      // rejected frames to stderr as they happen
 };
 
@@ -52,6 +55,7 @@ class CanSession final : public Session {
 
  private:
   void publish_after_tick(const TickRecord& rec);
+  void await_first_samples();
 
   const config::Profile& profile_;
   CanSessionOptions options_;
@@ -73,9 +77,9 @@ class CanSession final : public Session {
 class SocketCanSession final : public Session {
  public:
   // Throws std::runtime_error with the reason (no SocketCAN, no such interface, a device
-  // missing...).
+  // missing...). `time_scale`: SocketCanOptions::time_scale (1 on hardware).
   SocketCanSession(const config::Profile& profile, const std::string& interface,
-                   const LoopOptions& loop_options);
+                   const LoopOptions& loop_options, double time_scale = 1.0);
   ~SocketCanSession() override;
   const TickRecord& step(const std::optional<states::Command>& command) override {
     return session_->step(command);

@@ -57,6 +57,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--can-if", run.can_if, "SocketCAN interface for --drivers can")
       ->capture_default_str();
+  run_cmd->add_option("--can-time-scale", run.can_time_scale,
+                      "--drivers can on a virtual interface only: the bus clock runs at this "
+                      "fraction of the wall clock, for an emulated rig too slow for real time "
+                      "(stance-devsim --time-scale must match)")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
   // Telemetry over DDS (telemetry/, issue 5).
   run_cmd->add_flag("--no-telemetry", run.telemetry.disable, "Do not publish telemetry over DDS");
   run_cmd->add_option("--domain", run.telemetry.domain_id,

@@ -143,6 +143,9 @@ int run_session(const RunOptions& opt) {
   // --drivers can: the CAN devices are real (or stance-devsim's); the session paces itself on
   // the bus clock and knows nothing of the subject's body (no truth, no sim options).
   const bool can_drivers = opt.drivers == "can";
+  if (!can_drivers && opt.can_time_scale != 1.0) {
+    throw std::runtime_error("--can-time-scale applies to --drivers can only");
+  }
   if (can_drivers && !opt.walker) {
     throw std::runtime_error("--no-walker configures the simulated subject; with --drivers can "
                              "the subject is not simulated here (give it to stance-devsim)");
@@ -150,7 +153,8 @@ int run_session(const RunOptions& opt) {
   std::unique_ptr<SimSession> sim_session;
   std::unique_ptr<SocketCanSession> can_session;
   if (can_drivers) {
-    can_session = std::make_unique<SocketCanSession>(profile, opt.can_if, loop_options);
+    can_session = std::make_unique<SocketCanSession>(profile, opt.can_if, loop_options,
+                                                     opt.can_time_scale);
   } else {
     sim_session = std::make_unique<SimSession>(profile, sim_options, loop_options);
   }
@@ -241,6 +245,11 @@ int run_session(const RunOptions& opt) {
     if (can_session->can().late_ticks() > 0) {
       std::fprintf(stderr, "CAN session: %llu ticks started more than a period late\n",
                    static_cast<unsigned long long>(can_session->can().late_ticks()));
+    }
+    if (const std::uint64_t n = can_session->can().drivers().stimulator->incomplete_status_sets(); n > 0) {
+      std::fprintf(stderr, "CAN session: %llu stimulator status sets incomplete (a status frame "
+                           "lost; their readback was not used)\n",
+                   static_cast<unsigned long long>(n));
     }
     if (can_session->can().skipped_ticks() > 0) {
       std::fprintf(stderr, "CAN session: %llu periods skipped to catch up with the bus clock\n",

@@ -27,6 +27,9 @@ struct RunOptions {
   // on the SocketCAN interface can_if, paced in real time by the bus clock.
   std::string drivers = "sim";
   std::string can_if = "vcan0";
+  // Bus seconds per wall second for --drivers can on a virtual interface (an emulated test
+  // rig whose devices run at the same scale); 1 on hardware. See SocketCanOptions.
+  double can_time_scale = 1.0;
   // Telemetry over DDS (issue 5): published by default; --no-telemetry, --domain,
   // --telemetry-config, --security, --allow-remote-commands.
   telemetry::TelemetryOverrides telemetry;

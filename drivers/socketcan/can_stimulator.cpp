@@ -15,8 +15,8 @@ CanStimulator::CanStimulator(CanMaster& master, const config::Profile& profile)
       layout_(master.layout()),
       link_(master, master.layout().stimulator, "stimulator"),
       sdo_(master, master.layout().stimulator),
-      readback_(static_cast<std::size_t>(master.layout().stim_channels)),
-      readback_at_(static_cast<std::size_t>(master.layout().stim_channels), -1) {
+      pending_(static_cast<std::size_t>(master.layout().stim_channels)),
+      readback_(static_cast<std::size_t>(master.layout().stim_channels)) {
   master_.endpoint().on(canopen::cob::tpdo1 + layout_.stimulator, [this](const CanFrame& f) {
     const Decoded<stim::StatusFrame> s = stim::decode_status(layout_, f);
     if (!s) {
@@ -26,9 +26,9 @@ CanStimulator::CanStimulator(CanMaster& master, const config::Profile& profile)
     for (int k = 0; k < stim::kChannelsPerFrame; ++k) {
       const int index = s->first_channel() - 1 + k;
       if (index >= layout_.stim_channels) break;
-      readback_[static_cast<std::size_t>(index)] = s->channel[static_cast<std::size_t>(k)];
-      readback_at_[static_cast<std::size_t>(index)] = f.timestamp;
+      pending_[static_cast<std::size_t>(index)] = s->channel[static_cast<std::size_t>(k)];
     }
+    pending_groups_ |= 1u << s->group;
   });
   master_.endpoint().on(canopen::cob::tpdo2 + layout_.stimulator, [this](const CanFrame& f) {
     const Decoded<stim::StateFrame> s = stim::decode_state(layout_, f);
@@ -39,6 +39,16 @@ CanStimulator::CanStimulator(CanMaster& master, const config::Profile& profile)
     state_ = *s;
     state_seen_ = true;
     state_at_ = f.timestamp;
+    const std::uint32_t all = (1u << stim::groups_for(layout_.stim_channels)) - 1u;
+    if ((pending_groups_ & all) == all) {
+      readback_ = pending_;
+      readback_at_ = f.timestamp;
+      readback_sequence_ = s->last_sequence;
+      readback_seen_ = true;
+    } else if (pending_groups_ != 0) {
+      ++incomplete_status_sets_;  // a status frame lost: this SYNC's readback is not used
+    }
+    pending_groups_ = 0;
   });
 }
 
@@ -80,6 +90,7 @@ drivers::IoResult CanStimulator::on_configure() {
 
 drivers::IoResult CanStimulator::on_activate() {
   std::string error;
+  pending_groups_ = 0;  // a set begun before the start is not this activation's
   if (!link_.start(kAliveTimeout, error)) {
     set_error(error);
     return drivers::IoResult::error;
@@ -205,7 +216,6 @@ drivers::IoResult CanStimulator::do_read(StimulatorStatus& status) {
   master_.service();
   status.channels.clear();
   status.channels.reserve(profile_.muscles.size());
-  Nanos newest = 0;
   for (const config::Muscle& m : profile_.muscles) {
     const std::size_t i = static_cast<std::size_t>(m.channel - 1);
     const stim::ChannelReadback& r = readback_[i];
@@ -215,13 +225,12 @@ drivers::IoResult CanStimulator::do_read(StimulatorStatus& status) {
     c.applied_amplitude_ma = stim::da_to_ma(r.amplitude_da);
     c.state = r.state;
     status.channels.push_back(c);
-    if (readback_at_[i] > newest) newest = readback_at_[i];
   }
-  status.stamp = newest;
+  status.stamp = readback_seen_ ? readback_at_ : 0;
   // TPDO2 echoes the sequence of the last command the stimulator accepted: how many writes
   // back that is (mod 16), so the readback check compares with the command it reflects.
-  status.readback_age = state_seen_ && written_since_start_
-                            ? ((sequence_ - 1 - state_.last_sequence) & 0x0F)
+  status.readback_age = readback_seen_ && written_since_start_
+                            ? ((sequence_ - 1 - readback_sequence_) & 0x0F)
                             : -1;
   const std::string why = trust_problem();
   status.device_error = !why.empty();

@@ -30,6 +30,8 @@ class CanStimulator final : public drivers::Stimulator {
 
   stim::StimMode mode() const { return state_.mode; }
   std::uint64_t frames_sent() const { return frames_sent_; }
+  // State frames that closed a SYNC's status set with a group missing (the set was dropped).
+  std::uint64_t incomplete_status_sets() const { return incomplete_status_sets_; }
   const NodeLink& link() const { return link_; }
 
  protected:
@@ -58,8 +60,18 @@ class CanStimulator final : public drivers::Stimulator {
   bool written_since_start_ = false;  // a command was written since activation
   std::uint64_t frames_sent_ = 0;
 
+  // A SYNC's answer is one status frame per group, then the state frame with the echoed
+  // command sequence. Groups collect in pending_; the state frame commits them to readback_
+  // (with its sequence and time) only if every group came, so the values and the sequence
+  // they are compared against are always from the same SYNC (a controller that reads while
+  // the answer is still arriving must not mix two SYNCs' values with either's sequence).
+  std::vector<stim::ChannelReadback> pending_;
+  std::uint32_t pending_groups_ = 0;  // bit g: group g's status frame since the last state frame
+  std::uint64_t incomplete_status_sets_ = 0;
   std::vector<stim::ChannelReadback> readback_;  // index: channel number - 1
-  std::vector<Nanos> readback_at_;
+  Nanos readback_at_ = -1;                       // of the state frame that committed it
+  int readback_sequence_ = 0;                    // the command sequence it answers
+  bool readback_seen_ = false;
   stim::StateFrame state_{};
   bool state_seen_ = false;
   Nanos state_at_ = 0;

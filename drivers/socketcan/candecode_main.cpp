@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -32,6 +33,12 @@ int main(int argc, char** argv) {
   cli.add_option("--max-bad", max_bad, "Bad frames allowed before exiting 1 (fault-injection logs)")
       ->capture_default_str();
   cli.add_flag("--quiet", quiet, "Print only bad frames and the summary");
+  double time_scale = 1.0;
+  cli.add_option("--time-scale", time_scale,
+                 "Bus seconds per wall second of the capture (the --can-time-scale of the "
+                 "session that made it): the load is per bus second")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,7 +73,10 @@ int main(int argc, char** argv) {
   std::uint64_t line_no = 0, unparsed = 0;
   while (std::getline(*in, line)) {
     ++line_no;
-    const can::CandumpLine l = can::parse_candump_line(line);
+    can::CandumpLine l = can::parse_candump_line(line);
+    if (l.frame && time_scale != 1.0) {
+      l.frame->timestamp = static_cast<Nanos>(std::llround(static_cast<double>(l.frame->timestamp) * time_scale));
+    }
     if (!l.frame) {
       if (l.error.empty()) continue;  // blank or comment
       ++unparsed;

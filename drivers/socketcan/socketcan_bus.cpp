@@ -13,7 +13,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 namespace stance::can {
 
@@ -32,6 +35,24 @@ Nanos clock_ns(clockid_t id) {
 }  // namespace
 
 Nanos monotonic_now() { return clock_ns(CLOCK_MONOTONIC); }
+
+std::string time_scale_problem(const std::string& interface, double time_scale) {
+  if (!(time_scale > 0.0 && time_scale <= 1.0)) {
+    return "time scale " + std::to_string(time_scale) + " is outside (0, 1]";
+  }
+  if (time_scale == 1.0) return "";
+  // Virtual network devices (vcan, vxcan) live under /sys/devices/virtual/net; a CAN
+  // controller on USB, PCI or SPI lives under its bus. Unreadable counts as not virtual.
+  std::error_code ec;
+  const std::filesystem::path entry = std::filesystem::path("/sys/class/net") / interface;
+  const std::filesystem::path target = std::filesystem::canonical(entry, ec);
+  if (ec || target.string().find("/devices/virtual/") == std::string::npos) {
+    return "a time scale below 1 is only for an emulated test rig on a virtual CAN interface; " +
+           interface + " is not one (" + entry.string() +
+           (ec ? ": " + ec.message() : " -> " + target.string()) + ")";
+  }
+  return "";
+}
 
 std::unique_ptr<SocketCanBus> SocketCanBus::open(const std::string& interface,
                                                  const SocketCanOptions& options,
@@ -69,6 +90,11 @@ std::unique_ptr<SocketCanBus> SocketCanBus::open(const std::string& interface,
     return nullptr;
   }
   const int ifindex = ifr.ifr_ifindex;
+  if (std::string p = time_scale_problem(interface, options.time_scale); !p.empty()) {
+    error = where + p;
+    ::close(s);
+    return nullptr;
+  }
 
   // FD only where the interface carries it (MTU 72); a classic interface stays classic.
   bool fd = false;
@@ -100,21 +126,28 @@ std::unique_ptr<SocketCanBus> SocketCanBus::open(const std::string& interface,
   // SOCK_NONBLOCK already; make it explicit for kernels that ignore the type flag.
   const int flags = ::fcntl(s, F_GETFL, 0);
   if (flags < 0 || ::fcntl(s, F_SETFL, flags | O_NONBLOCK) < 0) return fail("fcntl(O_NONBLOCK)");
-  return std::unique_ptr<SocketCanBus>(new SocketCanBus(s, interface, fd, options.clock_origin));
+  return std::unique_ptr<SocketCanBus>(new SocketCanBus(s, interface, fd, options.clock_origin, options.time_scale));
 }
 
-SocketCanBus::SocketCanBus(int socket, std::string name, bool fd, Nanos origin)
-    : socket_(socket), name_(std::move(name)), fd_(fd), origin_(origin) {}
+SocketCanBus::SocketCanBus(int socket, std::string name, bool fd, Nanos origin, double time_scale)
+    : socket_(socket), name_(std::move(name)), fd_(fd), origin_(origin), time_scale_(time_scale) {}
+
+Nanos SocketCanBus::to_bus(Nanos wall_since_origin) const {
+  if (time_scale_ == 1.0) return wall_since_origin;
+  return static_cast<Nanos>(std::llround(static_cast<double>(wall_since_origin) * time_scale_));
+}
 
 SocketCanBus::~SocketCanBus() {
   if (socket_ >= 0) ::close(socket_);
 }
 
-Nanos SocketCanBus::now() const { return monotonic_now() - origin_; }
+Nanos SocketCanBus::now() const { return to_bus(monotonic_now() - origin_); }
 
 bool SocketCanBus::wait_readable(Nanos timeout) {
   pollfd p{socket_, POLLIN, 0};
   if (timeout < 0) timeout = 0;
+  // Bus time -> wall time.
+  if (time_scale_ != 1.0) timeout = static_cast<Nanos>(std::llround(static_cast<double>(timeout) / time_scale_));
   const timespec ts{static_cast<time_t>(timeout / kNanosPerSecond),
                     static_cast<long>(timeout % kNanosPerSecond)};
   const int r = ::ppoll(&p, 1, &ts, nullptr);
@@ -202,7 +235,7 @@ std::optional<CanFrame> SocketCanBus::do_receive() {
   if (age < 0) age = 0;
 
   CanFrame f;
-  f.timestamp = mono_now - age - origin_;
+  f.timestamp = to_bus(mono_now - age - origin_);
   f.len = k.len;
   std::memcpy(f.data.data(), k.data, k.len > kFdMaxLen ? kFdMaxLen : k.len);
   if (k.can_id & CAN_ERR_FLAG) {

@@ -23,7 +23,18 @@ struct SocketCanOptions {
   bool fd = true;            // ask for CAN FD (granted only on an FD-capable interface)
   bool receive_own = false;  // CAN_RAW_RECV_OWN_MSGS
   Nanos clock_origin = 0;    // CLOCK_MONOTONIC value that is time 0 on this bus
+  // Bus seconds per wall second, in (0, 1]. Below 1 the bus clock (now(), timestamps, waits)
+  // runs slower than the wall: for an emulated test rig (a QEMU guest without KVM runs the
+  // whole stack 20-50x slower) whose controller and simulated devices all run at the same
+  // scale, so every protocol time (SYNC period, heartbeats, keep-alive, safety timeouts)
+  // keeps its configured value on the bus's time line. Refused unless the interface is a
+  // virtual one (vcan, vxcan): hardware runs at 1.
+  double time_scale = 1.0;
 };
+
+// Why `time_scale` cannot be used (empty if it can): out of (0, 1], or not 1 on an interface
+// that is not virtual (its /sys/class/net entry is not under /sys/devices/virtual).
+std::string time_scale_problem(const std::string& interface, double time_scale);
 
 // CLOCK_MONOTONIC in nanoseconds (the time base of SocketCanOptions::clock_origin).
 Nanos monotonic_now();
@@ -48,12 +59,15 @@ class SocketCanBus final : public CanBus {
   std::optional<CanFrame> do_receive() override;
 
  private:
-  SocketCanBus(int socket, std::string name, bool fd, Nanos origin);
+  SocketCanBus(int socket, std::string name, bool fd, Nanos origin, double time_scale);
+  // Wall nanoseconds since the origin -> bus nanoseconds.
+  Nanos to_bus(Nanos wall_since_origin) const;
 
   int socket_ = -1;
   std::string name_;
   bool fd_ = false;
   Nanos origin_ = 0;
+  double time_scale_ = 1.0;
   std::string last_receive_error_;
 };
 

@@ -43,12 +43,12 @@ int main(int argc, char** argv) {
                  "Integration rate of the simulated subject, Hz (lower it on a slow CPU)")
       ->check(CLI::Range(200.0, 100000.0))
       ->capture_default_str();
-  double command_timeout_ms = 100.0;
-  cli.add_option("--stim-command-timeout-ms", command_timeout_ms,
-                 "The stimulator's keep-alive trips when no command came for this long "
-                 "(docs/can_protocol.md; raise it only where the host cannot keep 100 ms, e.g. "
-                 "an emulated guest)")
-      ->check(CLI::Range(20.0, 5000.0))
+  double time_scale = 1.0;
+  cli.add_option("--time-scale", time_scale,
+                 "Virtual interfaces only: the bus clock (and the subject) runs at this fraction "
+                 "of the wall clock, for an emulated rig too slow for real time (stance run "
+                 "--can-time-scale must match)")
+      ->check(CLI::Range(0.01, 1.0))
       ->capture_default_str();
   cli.add_option("--fault", fault_specs, "KIND@SECONDS[:ARG[:ARG]] (repeatable; see fault_schedule.hpp)");
   cli.add_option("--summary-json", summary_file, "Write the subject's outcome (fell or not) here");
@@ -61,14 +61,14 @@ int main(int argc, char** argv) {
 
   try {
     const config::Profile profile = config::load_profile_by_name(subject, limits_file);
-    can::NetworkLayout layout = can::layout_for(profile);
-    layout.command_timeout = from_ms(static_cast<std::int64_t>(command_timeout_ms));
+    const can::NetworkLayout layout = can::layout_for(profile);
     std::vector<sim::can_devices::TimedFault> faults;
     for (const std::string& s : fault_specs) faults.push_back(sim::can_devices::parse_fault(s));
     sim::can_devices::FaultSchedule schedule(std::move(faults));
 
     can::SocketCanOptions bus_options;
     bus_options.clock_origin = can::monotonic_now();
+    bus_options.time_scale = time_scale;
     std::string error;
     std::unique_ptr<can::SocketCanBus> bus = can::SocketCanBus::open(iface, bus_options, error);
     if (!bus) {

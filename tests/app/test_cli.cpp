@@ -109,6 +109,16 @@ TEST(Cli, BadOptionValuesAreRefused) {
   EXPECT_NE(r.output.find("nobody"), std::string::npos) << r.output;
 }
 
+// A slowed bus clock is for an emulated rig's CAN session only: refused, named, elsewhere.
+TEST(Cli, CanTimeScaleIsRefusedOutsideACanSession) {
+  Result r = run("run --can-time-scale 0.5 --duration 1 --quiet --no-telemetry");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--can-time-scale applies to --drivers can only"), std::string::npos) << r.output;
+  r = run("run --drivers can --can-time-scale 0 --no-telemetry");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--can-time-scale"), std::string::npos) << r.output;
+}
+
 TEST(Cli, CommandScriptErrorsNameTheLine) {
   const auto f = tmp("bad_script.txt");
   std::ofstream(f) << "1 stand\n2 levitate\n";

@@ -147,5 +147,19 @@ TEST(SocketCanBus, FailsWithAClearErrorWithoutCan) {
   EXPECT_EQ(SocketCanBus::open("a-name-far-too-long-for-ifnamsiz", {}, error), nullptr);
 }
 
+// Hardware runs at time scale 1; a slower bus clock only on a virtual interface (vcan, vxcan:
+// under /sys/devices/virtual/net), where an emulated rig runs every node at the same scale.
+TEST(SocketCanBus, TimeScaleBelowOneOnlyOnAVirtualInterface) {
+  EXPECT_EQ(time_scale_problem("stancenone0", 1.0), "");
+  EXPECT_NE(time_scale_problem("lo", 0.0).find("outside (0, 1]"), std::string::npos);
+  EXPECT_NE(time_scale_problem("lo", 1.5).find("outside (0, 1]"), std::string::npos);
+  const std::string missing = time_scale_problem("stancenone0", 0.25);
+  EXPECT_NE(missing.find("only for an emulated test rig on a virtual CAN interface"), std::string::npos)
+      << missing;
+  EXPECT_NE(missing.find("stancenone0"), std::string::npos) << missing;
+  // The loopback device is a virtual network device on every Linux machine.
+  EXPECT_EQ(time_scale_problem("lo", 0.25), "");
+}
+
 }  // namespace
 }  // namespace stance::can

@@ -103,6 +103,62 @@ TEST_F(CanScenario, StimulationReachesTheSubjectAndIsReadBack) {
   EXPECT_EQ(drivers_->stimulator->mode(), stim::StimMode::normal);
 }
 
+// The readback and the command sequence it is checked against must come from one SYNC's
+// answer: a state frame that closes a set with a group missing (a controller reading while the
+// answer is still arriving, or a lost frame) leaves the last complete readback in place.
+TEST_F(CanScenario, ReadbackIsTakenOnlyFromACompleteStatusSet) {
+  tick();
+  for (int i = 0; i < 4; ++i) {
+    write_pw(40.0);
+    tick();
+  }
+  StimulatorStatus before;
+  ASSERT_EQ(drivers_->set.stimulator->read(before), IoResult::ok);
+  ASSERT_EQ(before.channels[0].applied_pw_us, 40);
+  const int groups = stim::groups_for(layout_.stim_channels);
+  // What the device would answer, with every channel's PW changed to 99 us.
+  std::vector<stim::StatusFrame> answer(static_cast<std::size_t>(groups));
+  bench_->with_devices([&](DeviceSimulators& d) {
+    for (int g = 0; g < groups; ++g) {
+      stim::StatusFrame& sf = answer[static_cast<std::size_t>(g)];
+      sf.group = g;
+      for (int k = 0; k < stim::kChannelsPerFrame; ++k) {
+        const std::size_t i = static_cast<std::size_t>(g * stim::kChannelsPerFrame + k);
+        if (i >= d.stimulator().output().size()) break;
+        sf.channel[static_cast<std::size_t>(k)].pw_us = 99;
+        sf.channel[static_cast<std::size_t>(k)].amplitude_da = d.stimulator().output()[i].amplitude_da;
+      }
+    }
+  });
+  stim::StateFrame state;
+  state.mode = stim::StimMode::normal;
+  state.last_sequence = 9;
+  // Group 0 only, then the state frame: incomplete, dropped.
+  bench_->send_foreign(stim::encode_status(layout_, answer[0]));
+  bench_->send_foreign(stim::encode_state(layout_, state));
+  bench_->settle();
+  master_->service();
+  StimulatorStatus torn;
+  drivers_->set.stimulator->read(torn);
+  EXPECT_EQ(torn.channels[0].applied_pw_us, 40) << "a torn set must not replace the readback";
+  EXPECT_EQ(torn.stamp, before.stamp);
+  EXPECT_EQ(torn.readback_age, before.readback_age) << "nor its command sequence";
+  EXPECT_EQ(drivers_->stimulator->incomplete_status_sets(), 1u);
+  // Every group, then the state frame: committed, values and sequence together.
+  t_ += from_ms(1);
+  bench_->advance_to(t_);
+  for (const stim::StatusFrame& sf : answer) bench_->send_foreign(stim::encode_status(layout_, sf));
+  bench_->send_foreign(stim::encode_state(layout_, state));
+  bench_->settle();
+  master_->service();
+  StimulatorStatus whole;
+  drivers_->set.stimulator->read(whole);
+  EXPECT_EQ(whole.channels[0].applied_pw_us, 99);
+  EXPECT_GT(whole.stamp, before.stamp);
+  EXPECT_NE(whole.readback_age, before.readback_age);
+  EXPECT_EQ(drivers_->stimulator->incomplete_status_sets(), 1u);
+}
+
 TEST_F(CanScenario, SensorSamplesFollowTheSubject) {
   ticks(3);
   ForcePlateSample p;

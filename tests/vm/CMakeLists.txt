@@ -14,12 +14,9 @@ if(TARGET test_can_scenarios_vcan)
   list(APPEND vm_sections can_scenarios)
   list(APPEND vm_binaries $<TARGET_FILE:test_can_scenarios_vcan>)
 endif()
-# Whole `stance run --drivers can` sessions against stance-devsim in the guest. Off by default:
-# under TCG the guest cannot keep both processes in real time (the sensor node's samples go
-# stale past the 100 ms timeout during the rise and the safety layer faults, correctly), so
-# these sections fail for reasons of the emulator, not of the code. Turn them on where the
-# guest can run with KVM (STANCE_VM_ACCEL=kvm) or on real hardware.
-option(STANCE_VM_SESSIONS "Run whole CAN sessions in the QEMU guest (needs a fast guest)" OFF)
+# Whole `stance run --drivers can` sessions against stance-devsim in the guest (about 5.5 of
+# the test's ~6 minutes: under TCG they run on a bus clock slowed 4x, guest/sessions.sh).
+option(STANCE_VM_SESSIONS "Run whole CAN sessions in the QEMU guest" ON)
 if(STANCE_VM_SESSIONS AND TARGET stance AND TARGET stance-devsim AND TARGET stance-candecode)
   list(APPEND vm_sections can_session can_faults)
   list(APPEND vm_binaries $<TARGET_FILE:stance> $<TARGET_FILE:stance-devsim>
@@ -39,10 +36,11 @@ add_test(NAME vm_socketcan
     --guest-file ${CMAKE_CURRENT_SOURCE_DIR}/guest/sessions.sh
     --config-dir ${PROJECT_SOURCE_DIR}/config
     --env "STANCE_VM_SECTIONS=${vm_sections_text}"
+    --timeout 840
     ${vm_bin_args})
 # 77 = QEMU cannot run here (reason printed); CI refuses that skip (scripts/test).
 set_tests_properties(vm_socketcan PROPERTIES
-  LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+  LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 if(STANCE_VM_SESSIONS)
   # Two vCPUs: stance and stance-devsim each get one (under one, devsim starves).
   set_tests_properties(vm_socketcan PROPERTIES ENVIRONMENT "STANCE_VM_SMP=2")

@@ -7,18 +7,18 @@
 session_commands=/tmp/session.cmd
 printf '1 stand\n8 pull FO 3\n13 pull RI 3\n18 sit\n' > "$session_commands"
 session_seed=3
+# Bus seconds per wall second for stance and stance-devsim (SocketCanOptions::time_scale,
+# --can-time-scale / --time-scale). TCG runs the guest about 20x slower than the host, too
+# slow for both processes in real time (measured before this existed: 327 control periods
+# skipped in a 23 s session, samples stale past 100 ms). Both run on a bus clock slowed 4x, so
+# every protocol and safety time keeps its shipped value on the bus's time line: the
+# sessions run with the shipped config/safety.toml, the stimulator's 100 ms keep-alive and
+# 1 kHz physics, and no period is skipped. The kernel's CAN stack, the frames and their
+# order are what they are at full speed; only the clock the nodes read is slower.
+time_scale="${STANCE_VM_TIME_SCALE:-0.25}"
+# wall_s BUS_SECONDS: the wall seconds that many bus seconds take.
+wall_s() { awk -v s="$1" -v k="$time_scale" 'BEGIN { printf "%.2f", s / k }'; }
 
-# Timing under TCG. One emulated vCPU per process runs ~20x slower than the host, and the
-# simulated subject's posture solves at the start and end of a rise stall stance-devsim for a
-# few hundred ms. At the shipped limits (a sensor is stale after 100 ms, the watchdog fires
-# 100 ms late, a tick may take one period) the safety layer faults in the first second of the
-# rise, correctly. These sessions test the CAN protocol end to end on a real kernel stack, so
-# they run with the guest's copy of config/safety.toml relaxed to 0.5 s / 0.5 s / 5 periods;
-# the shipped limits are tested on the host (tests/safety, config/scenarios).
-sed -i 's/^stale_timeout_s = 0\.1$/stale_timeout_s = 0.5/;
-        s/^watchdog_margin_s = 0\.1 /watchdog_margin_s = 0.5 /;
-        s/^overrun_period_fraction = 1\.0 /overrun_period_fraction = 5.0 /' \
-  "$STANCE_CONFIG_DIR/safety.toml"
 
 # run_logged NAME COMMAND...: runs COMMAND with stdout+stderr in /tmp/NAME.out, which is
 # printed (so a failure shows why); the status is COMMAND's.
@@ -71,20 +71,15 @@ start_devices() {
   candump -L vcan0 > "/tmp/$name.log" &
   dump_pid=$!
   settle
-  # --physics-rate 500 halves the simulated subject's cost on the one emulated vCPU (can
-  # engineer: the session stays valid at 500 Hz physics). The emulated guest stalls for more
-  # than the keep-alive's 100 ms command timeout now and then (stance then skips periods),
-  # which would trip the stimulator into its hold: the sessions here test the protocol, so
-  # the timeout is 1 s; the keep-alive at its default is tested by can_scenarios.
   stance-devsim --can-if vcan0 --subject S1 --seed "$session_seed" --exit-when-idle 2 \
-    --physics-rate 500 --stim-command-timeout-ms 1000 --summary-json "/tmp/$name-devsim.json" --quiet "$@" \
+    --time-scale "$time_scale" --summary-json "/tmp/$name-devsim.json" --quiet "$@" \
     > "/tmp/$name-devsim.out" 2>&1 &
   devsim_pid=$!
   settle  # the devices must be up before the controller's bring-up
 }
 run_controller() {
   name="$1"
-  run_logged "$name-stance" stance run --drivers can --can-if vcan0 --subject S1 \
+  run_logged "$name-stance" stance run --drivers can --can-if vcan0 --can-time-scale "$time_scale" --subject S1 \
     --seed "$session_seed" --no-telemetry --commands "$session_commands" \
     --summary-json "/tmp/$name.json" --quiet
 }
@@ -92,7 +87,7 @@ stop_devices() {
   name="$1"
   # devsim leaves 2 s after the last SYNC, but never if the controller failed before its
   # first SYNC: then this watchdog ends it (status 143, a failed check).
-  (sleep 20 && kill "$devsim_pid" 2>/dev/null) &
+  (sleep "$(wall_s 20)" && kill "$devsim_pid" 2>/dev/null) &
   watchdog_pid=$!
   wait "$devsim_pid"
   devsim_status=$?
@@ -116,9 +111,11 @@ section_can_session() {
   check "devsim: the subject did not fall" grep -q '"stayed_upright": true' /tmp/session-devsim.json
   check "devsim: both pulls reached the subject" grep -q '"pulls": 2' /tmp/session-devsim.json
   check "stance rejected no CAN frame" sh -c '! grep -q "CAN: rejected" /tmp/session-stance.out'
+  check "stance dropped no stimulator status set" \
+    sh -c '! grep -q "status sets incomplete" /tmp/session-stance.out'
   check "devsim rejected no CAN frame" sh -c '! grep -q "devsim: rejected" /tmp/session-devsim.out'
   check "the candump capture decodes as documented (stance-candecode exit 0)" \
-    run_logged decode stance-candecode --quiet /tmp/session.log
+    run_logged decode stance-candecode --quiet --time-scale "$time_scale" /tmp/session.log
   load=$(sed -n 's/^worst-case load of this log: .* = \([0-9.]*\) % of 1 Mbit\/s$/\1/p' /tmp/decode.out)
   check "worst-case bus load '$load' % is under 50 %" within "${load:-100}" 0 49.999 0
   same_outcome /tmp/sim-session.json /tmp/session.json
@@ -134,7 +131,7 @@ section_can_faults() {
   # guest to load its libraries, so every fault comes 10 s or more after the devices.
   start_devices faults --fault drive-fault@10:FO --fault garbage@13 --fault bus-off@16 \
     --fault restart@17
-  (sleep 11 && cansend vcan0 20000004#0030000000000000) &
+  (sleep "$(wall_s 11)" && cansend vcan0 20000004#0030000000000000) &
   injector_pid=$!
   check "faults session: stance run exits 0" run_controller faults
   wait "$injector_pid"
@@ -143,7 +140,7 @@ section_can_faults() {
   check "garbage: the capture does not pass the decoder as clean" \
     sh -c '! stance-candecode --quiet /tmp/faults.log > /tmp/faults-decode-strict.out'
   check "garbage: the capture decodes with the 6 garbage frames allowed" \
-    run_logged faults-decode stance-candecode --quiet --max-bad 6 /tmp/faults.log
+    run_logged faults-decode stance-candecode --quiet --time-scale "$time_scale" --max-bad 6 /tmp/faults.log
   for node in 221 222 223 224; do
     check "actuator fault: drive $node got quick stop (controlword 0x0002)" \
       grep -qE " vcan0 $node#0200" /tmp/faults.log
