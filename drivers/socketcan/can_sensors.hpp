@@ -5,6 +5,9 @@
 // latest complete sample of its group (stamped with the receive time of its last frame; an
 // unchanged sequence means no new sample) and error, with the reason, when the node cannot be
 // trusted (heartbeat lost, bus-off).
+#include <string>
+#include <string_view>
+
 #include "drivers/interfaces.hpp"
 #include "drivers/socketcan/node_link.hpp"
 #include "drivers/socketcan/sensor_protocol.hpp"
@@ -33,49 +36,65 @@ class CanSensorNode {
   int users_ = 0;
 };
 
-class CanForcePlates final : public drivers::ForcePlates {
+// One driver per sample group of the node; Group names the driver interface, its sample type,
+// its device name and where the assembler keeps its latest sample.
+template <class Group>
+class CanSensorDriver final : public Group::Interface {
  public:
-  explicit CanForcePlates(CanSensorNode& node) : node_(node) {}
-  std::string_view device_name() const override { return "can_force_plates"; }
+  explicit CanSensorDriver(CanSensorNode& node) : node_(node) {}
+  std::string_view device_name() const override { return Group::kName; }
 
  protected:
-  drivers::IoResult on_configure() override;
-  drivers::IoResult on_activate() override;
-  drivers::IoResult on_deactivate() override;
-  drivers::IoResult do_read(ForcePlateSample& sample) override;
+  drivers::IoResult on_configure() override {
+    std::string error;
+    return checked(node_.configure(error), error);
+  }
+  drivers::IoResult on_activate() override {
+    std::string error;
+    return checked(node_.acquire(error), error);
+  }
+  drivers::IoResult on_deactivate() override {
+    node_.release();
+    return drivers::IoResult::ok;
+  }
+  drivers::IoResult do_read(typename Group::Sample& sample) override {
+    node_.service();
+    sample = Group::latest(node_.samples());
+    const std::string why = node_.problem();
+    return checked(why.empty(), why);
+  }
 
  private:
+  drivers::IoResult checked(bool ok, const std::string& error) {
+    if (ok) return drivers::IoResult::ok;
+    this->set_error(std::string(Group::kName) + ": " + error);
+    return drivers::IoResult::error;
+  }
+
   CanSensorNode& node_;
 };
 
-class CanWalkerHandles final : public drivers::WalkerHandles {
- public:
-  explicit CanWalkerHandles(CanSensorNode& node) : node_(node) {}
-  std::string_view device_name() const override { return "can_walker_handles"; }
-
- protected:
-  drivers::IoResult on_configure() override;
-  drivers::IoResult on_activate() override;
-  drivers::IoResult on_deactivate() override;
-  drivers::IoResult do_read(WalkerSample& sample) override;
-
- private:
-  CanSensorNode& node_;
+struct ForcePlateGroup {
+  using Interface = drivers::ForcePlates;
+  using Sample = ForcePlateSample;
+  static constexpr std::string_view kName = "can_force_plates";
+  static const Sample& latest(const sensor::SampleAssembler& a) { return a.plates(); }
+};
+struct WalkerGroup {
+  using Interface = drivers::WalkerHandles;
+  using Sample = WalkerSample;
+  static constexpr std::string_view kName = "can_walker_handles";
+  static const Sample& latest(const sensor::SampleAssembler& a) { return a.walker(); }
+};
+struct JointGroup {
+  using Interface = drivers::JointSensors;
+  using Sample = JointSample;
+  static constexpr std::string_view kName = "can_joint_sensors";
+  static const Sample& latest(const sensor::SampleAssembler& a) { return a.joints(); }
 };
 
-class CanJointSensors final : public drivers::JointSensors {
- public:
-  explicit CanJointSensors(CanSensorNode& node) : node_(node) {}
-  std::string_view device_name() const override { return "can_joint_sensors"; }
-
- protected:
-  drivers::IoResult on_configure() override;
-  drivers::IoResult on_activate() override;
-  drivers::IoResult on_deactivate() override;
-  drivers::IoResult do_read(JointSample& sample) override;
-
- private:
-  CanSensorNode& node_;
-};
+using CanForcePlates = CanSensorDriver<ForcePlateGroup>;
+using CanWalkerHandles = CanSensorDriver<WalkerGroup>;
+using CanJointSensors = CanSensorDriver<JointGroup>;
 
 }  // namespace stance::can
