@@ -89,5 +89,49 @@ TEST(SimControlAuthority, HipAbductorsAndAdductorsShiftTheLoadBetweenTheFeet) {
   EXPECT_LT(left_set.peak_cop.y, 0.0);
 }
 
+// Why Table 3's gains times 3 or 10 destabilise S1's ML loop (docs/seed001_reproduction.md,
+// finding 4): a hip-abductor set moves the CoP at once in the direction that recruited it
+// (the first test above), so around the controller the fast path is positive feedback. Its
+// loop gain is the controller's gain for a sudden CoP change, Kp (1 + a N) (eq 5 plus eq 6's
+// first sample, a = T_D / (T_D + N dt)), times the CoP change per unit C within the first
+// 150 ms, before the body answers. Above 1 the loop runs away whatever the delays; the gain
+// scan measured no falls at K = 1 and 11 of 12 feedback trials falling at K = 3. If a change
+// to the simulated subject moves this boundary, that finding must be measured again.
+TEST(SimControlAuthority, FastMlLoopGainCrossesOneBetweenTableThreeAndThreeTimesIt) {
+  const config::Profile p = subject("S1");
+  World w(p, test::quiet_options());
+  test::stand(w, test::baseline(p), from_seconds(10.0));
+  const Vec2 cop0 = cop_from_plates(w.plates(), p.plates);
+  constexpr double kC = 0.2;  // C_ml = +0.2: eq 8 gives r_gm and l_ab a fifth of their range
+  const auto driven = test::commands(p, [&](const config::Muscle& m) {
+    if (m.name == "r_gm" || m.name == "l_ab") {
+      return static_cast<int>(std::lround(m.p_norm_us + kC * (m.p_max_us - m.p_norm_us)));
+    }
+    return m.p_norm_us;
+  });
+  double peak_dy_mm = 0.0;
+  const Nanos start = w.now();
+  while (w.now() < start + from_ms(150)) {
+    w.advance_to(w.now() + from_ms(10));
+    w.apply_stimulation(driven);
+    const double dy = (cop_from_plates(w.plates(), p.plates).y - cop0.y) * 1e3;
+    if (std::abs(dy) > std::abs(peak_dy_mm)) peak_dy_mm = dy;
+  }
+  // C_ml > 0 is what a CoP right of the target (negative y) asks for; the CoP goes further right.
+  ASSERT_LT(peak_dy_mm, 0.0);
+  const double cop_per_unit_c_mm = -peak_dy_mm / kC;
+  const config::PidGains& g = p.gains_ml;
+  const double dt = 1.0 / p.control.rate_hz;
+  const double td = g.kd / g.kp;
+  const double a = td / (td + g.n * dt);
+  const double fast_gain_per_mm = g.kp * (1.0 + a * g.n);
+  const double loop_k1 = fast_gain_per_mm * cop_per_unit_c_mm;
+  std::printf("S1 ML: CoP %.1f mm per unit C within 150 ms; fast loop gain %.2f at K = 1, %.2f at "
+              "K = 3, %.2f at K = 10\n",
+              cop_per_unit_c_mm, loop_k1, 3.0 * loop_k1, 10.0 * loop_k1);
+  EXPECT_LT(loop_k1, 1.0) << "Table 3's gains keep the fast loop below one";
+  EXPECT_GT(3.0 * loop_k1, 1.0) << "three times them do not";
+}
+
 }  // namespace
 }  // namespace stance::sim
