@@ -106,4 +106,41 @@ TEST(WakeSignal, AConsumerSleepingOnTheSignalSeesEveryPush) {
   EXPECT_TRUE(ordered);
 }
 
+// notify() must wake a consumer asleep on the signal, not leave it to its timeout: the
+// consumer sleeps with a 60 s timeout, so a notify that does not wake makes each round take a
+// minute and fail the 20 s bound (far beyond any scheduling noise; a working round takes the
+// producer's 20 ms pause plus the wake-up).
+TEST(WakeSignal, NotifyWakesASleepingConsumerLongBeforeItsTimeout) {
+  SpscRing<std::uint64_t> r(16, 0);
+  WakeSignal wake;
+  constexpr int kRounds = 10;
+  int pushed_items = 0;
+  std::atomic<int> woken{0};
+  std::thread consumer([&] {
+    std::uint64_t v = 0;
+    for (int i = 0; i < kRounds; ++i) {
+      while (!r.try_pop(v)) wake.wait_for(std::chrono::seconds(60), [&] { return !r.empty(); });
+      woken.fetch_add(1);
+    }
+  });
+  for (int i = 0; i < kRounds; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the consumer is asleep by now
+    const auto pushed = std::chrono::steady_clock::now();
+    r.try_push(static_cast<std::uint64_t>(i));
+    ++pushed_items;
+    wake.notify();
+    while (woken.load() <= i && std::chrono::steady_clock::now() - pushed < std::chrono::seconds(20)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (woken.load() <= i) {
+      ADD_FAILURE() << "round " << i << ": the consumer was not woken within 20 s";
+      break;
+    }
+  }
+  // After a failure, give the consumer its remaining items so that it ends (at its timeout).
+  for (; pushed_items < kRounds; ++pushed_items) r.try_push(0);
+  wake.notify();
+  consumer.join();
+}
+
 }  // namespace
