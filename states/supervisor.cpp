@@ -117,6 +117,7 @@ void latch_fault(Tick& t, safety::FaultAction action, Reason why) {
       return;  // not latching: never a fault
   }
   d.action = latched;
+  d.warn_absent_since = -1;
   d.feedback_frozen = true;
   transition(t, State::fault, std::move(why), Event::Kind::fault_raised);
 }
@@ -153,15 +154,23 @@ void apply_fault_demand(Tick& t) {
     return;
   }
   if (d.state == State::fault) return;  // the latched action stands until ack
-  // warn never changes the state: it is reported when it starts and when it ends.
-  if (demand == FaultAction::warn && d.action != FaultAction::warn) {
-    d.action = FaultAction::warn;
-    detail::emit(t, Event::Kind::warning, d.state, d.state,
-                 Reason{ReasonCode::warning, t.faults.reason});
-  } else if (demand != FaultAction::warn && d.action == FaultAction::warn) {
-    d.action = FaultAction::none;
-    detail::emit(t, Event::Kind::info, d.state, d.state,
-                 Reason{ReasonCode::warning_cleared, "warning cleared"});
+  // warn never changes the state: it is reported when it starts, and cleared once its cause
+  // has been gone for warning_clear_hold (a cause back within that is the same warning).
+  if (demand == FaultAction::warn) {
+    d.warn_absent_since = -1;
+    if (d.action != FaultAction::warn) {
+      d.action = FaultAction::warn;
+      detail::emit(t, Event::Kind::warning, d.state, d.state,
+                   Reason{ReasonCode::warning, t.faults.reason});
+    }
+  } else if (d.action == FaultAction::warn) {
+    if (d.warn_absent_since < 0) d.warn_absent_since = t.now;
+    if (t.now - d.warn_absent_since >= t.cfg.warning_clear_hold) {
+      d.action = FaultAction::none;
+      d.warn_absent_since = -1;
+      detail::emit(t, Event::Kind::info, d.state, d.state,
+                   Reason{ReasonCode::warning_cleared, "warning cleared"});
+    }
   }
 }
 

@@ -36,6 +36,11 @@ struct SupervisorDefaults {
   // Largest pull accepted: seed 001 used at most 6 % BW, chosen to keep the CoP inside the
   // base of support (§4); 10 % leaves room for protocols without approaching a fall.
   static constexpr double max_pull_pct_bw = 10.0;
+  // A warning is cleared once its cause has been gone this long. A cause that comes and goes
+  // from tick to tick (at 1 kHz the unfiltered eq 6 derivative makes the interlock clamp
+  // every other tick) is then one warning, not thousands of warning / cleared pairs that
+  // would bury every other event in the log and on the monitors.
+  static constexpr Nanos warning_clear_hold = from_ms(500);
 };
 
 struct SupervisorConfig {
@@ -61,6 +66,7 @@ struct SupervisorConfig {
   double settle_speed_mm_s = SupervisorDefaults::settle_speed_mm_s;
   Nanos settle_time = SupervisorDefaults::settle_time;
   Nanos recovery_timeout = SupervisorDefaults::recovery_timeout;
+  Nanos warning_clear_hold = SupervisorDefaults::warning_clear_hold;
 
   std::size_t muscle_count() const;
   // Index of the posture named `name`, or posture_names.size() when unknown.

@@ -128,6 +128,7 @@ struct Decision {
   Nanos cop_over_since = -1;          // detector: CoP error over threshold since (-1: not)
   Nanos walker_over_since = -1;       // detector: walker change over threshold since
   Nanos quiet_since = -1;             // recovery: CoP slow since
+  Nanos warn_absent_since = -1;       // warn reported: its cause gone since (-1: present)
   std::optional<PullProfile> fire_pull;  // set on the tick a pull is accepted
 
   // Set by update() for to_setpoint(): whether the controller runs closed loop this tick,

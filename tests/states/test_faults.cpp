@@ -146,8 +146,36 @@ TEST_F(Supervisor, WarnNeverChangesTheStateAndIsReportedWhenItStarts) {
 
   faults = {};
   u = step();
+  EXPECT_EQ(d.action, FaultAction::warn) << "cleared only once the cause has been gone a while";
+  EXPECT_EQ(find_reason(u.events, ReasonCode::warning_cleared), nullptr);
+  const std::vector<Event> gone = run_for(SupervisorDefaults::warning_clear_hold);
   EXPECT_EQ(d.action, FaultAction::none);
-  EXPECT_NE(find_reason(u.events, ReasonCode::warning_cleared), nullptr);
+  EXPECT_NE(find_reason(gone, ReasonCode::warning_cleared), nullptr);
+}
+
+// A cause that comes and goes every other tick is one warning, cleared once, half a second
+// after it last went: not a warning / cleared pair per tick.
+TEST_F(Supervisor, AFlappingWarnCauseIsOneWarningNotOnePerTick) {
+  reach_stand();
+  std::vector<Event> all;
+  for (int i = 0; i < 200; ++i) {
+    faults = i % 2 == 0 ? FaultDemand{FaultAction::warn, "interlock: r_rf clamped (slew)", false}
+                        : FaultDemand{};
+    const Update u = step();
+    all.insert(all.end(), u.events.begin(), u.events.end());
+  }
+  faults = {};
+  const std::vector<Event> after = run_for(SupervisorDefaults::warning_clear_hold + from_ms(20));
+  all.insert(all.end(), after.begin(), after.end());
+  int warnings = 0, cleared = 0;
+  for (const Event& e : all) {
+    if (e.why.code == ReasonCode::warning) ++warnings;
+    if (e.why.code == ReasonCode::warning_cleared) ++cleared;
+  }
+  EXPECT_EQ(warnings, 1);
+  EXPECT_EQ(cleared, 1);
+  EXPECT_EQ(d.state, State::stand);
+  EXPECT_EQ(d.action, FaultAction::none);
 }
 
 TEST_F(Supervisor, HoldBaselineInSitLatchesWithoutStimulating) {
