@@ -22,6 +22,10 @@ struct StimulatorStatus {
   std::vector<ChannelStatus> channels;  // one per configured channel, in profile order
   bool device_error = false;
   std::string device_error_reason;  // what the device or its driver says is wrong, if known
+  // The link to the stimulator is lost (bus-off, its heartbeat or status missing): it may
+  // still be stimulating with what it last got, or holding its own keep-alive baseline.
+  bool link_lost = false;
+  std::string link_lost_reason;
   // Which write the applied values answer, counted back from the newest write: 0 = the newest,
   // 1 = the one before, ... A device that echoes the sequence of the command it applied (the
   // CAN stimulator's TPDO2) says so; -1 = unknown (the check then accepts the newest or the

@@ -31,7 +31,8 @@ namespace stance::safety {
   X(load_mismatch) X(force_plate_left_unloaded) X(force_plate_right_unloaded)              \
   X(cop_outside_bos) X(walker_force_high)                                                  \
   /* stimulator output */                                                                  \
-  X(stimulator_device_error) X(stimulator_channel_error) X(stimulator_readback_mismatch)   \
+  X(stimulator_device_error) X(stimulator_link_lost) X(stimulator_channel_error)          \
+  X(stimulator_readback_mismatch)                                                          \
   /* loop and controller */                                                                \
   X(loop_overrun) X(watchdog_expired) X(controller_fault) X(profile_changed)               \
   /* the interlock and its independent re-check */                                         \

@@ -74,6 +74,13 @@ void StimulatorChecks::run(const StimulatorStatus& status, const CheckContext& c
                ? std::string("stimulator reports a device error")
                : "stimulator reports a device error: " + status.device_error_reason;
   });
+  // Not a stimulator fault: nothing says its output is wrong, only that it cannot be heard
+  // (or reached). Its own keep-alive holds the baseline it was given; commanding zero would
+  // drop a standing subject the moment the link returns. The default action is hold_baseline,
+  // as for a stale stimulator status (config/safety.toml).
+  flags.update(FlagId::stimulator_link_lost, status.link_lost, now, [&status] {
+    return "link to the stimulator lost: " + status.link_lost_reason;
+  });
 
   const bool applied_nonzero = std::any_of(status.channels.begin(), status.channels.end(),
                                            [](const ChannelStatus& c) { return c.applied_pw_us > 0; });

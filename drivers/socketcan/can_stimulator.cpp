@@ -192,22 +192,33 @@ drivers::IoResult CanStimulator::write_keepalive_baseline(const safety::SafeStim
   return drivers::IoResult::ok;
 }
 
-std::string CanStimulator::trust_problem() const {
-  std::string why = link_.problem();
-  const auto add = [&why](const std::string& s) {
-    if (s.empty()) return;
-    if (!why.empty()) why += "; ";
-    why += s;
-  };
-  if (link_.active_emergency()) add(link_.emergency_text());
+namespace {
+void append(std::string& why, const std::string& s) {
+  if (s.empty()) return;
+  if (!why.empty()) why += "; ";
+  why += s;
+}
+}  // namespace
+
+std::string CanStimulator::link_problem() const {
+  std::string why = link_.link_problem();
   const Nanos t = master_.now();
   // State PDOs follow SYNC, which starts with the first control tick after activation.
   const Nanos last = state_seen_ ? state_at_ : active_since_;
   if (t - last > layout_.heartbeat_timeout) {
-    add("stimulator state PDO not received for " + std::to_string((t - last) / 1'000'000) + " ms");
-  } else if (state_seen_ && state_.mode != stim::StimMode::normal) {
-    add("stimulator in " + std::string(stim::to_string(state_.mode)) +
-        " (its keep-alive tripped: the controller was silent)");
+    append(why, "stimulator state PDO not received for " + std::to_string((t - last) / 1'000'000) + " ms");
+  }
+  return why;
+}
+
+std::string CanStimulator::device_problem() const {
+  std::string why = link_.state_problem();
+  if (link_.active_emergency()) append(why, link_.emergency_text());
+  const Nanos t = master_.now();
+  const Nanos last = state_seen_ ? state_at_ : active_since_;
+  if (t - last <= layout_.heartbeat_timeout && state_seen_ && state_.mode != stim::StimMode::normal) {
+    append(why, "stimulator in " + std::string(stim::to_string(state_.mode)) +
+                    " (its keep-alive tripped: the controller was silent)");
   }
   return why;
 }
@@ -232,10 +243,13 @@ drivers::IoResult CanStimulator::do_read(StimulatorStatus& status) {
   status.readback_age = readback_seen_ && written_since_start_
                             ? ((sequence_ - 1 - readback_sequence_) & 0x0F)
                             : -1;
-  const std::string why = trust_problem();
-  status.device_error = !why.empty();
-  status.device_error_reason = why;
-  if (status.device_error) {
+  status.link_lost_reason = link_problem();
+  status.link_lost = !status.link_lost_reason.empty();
+  status.device_error_reason = device_problem();
+  status.device_error = !status.device_error_reason.empty();
+  std::string why = status.link_lost_reason;
+  append(why, status.device_error_reason);
+  if (!why.empty()) {
     set_error(std::string(device_name()) + ": " + why);
     return drivers::IoResult::error;
   }

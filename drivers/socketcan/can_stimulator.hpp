@@ -48,8 +48,13 @@ class CanStimulator final : public drivers::Stimulator {
                    std::string& error) const;
   bool send_all(const std::vector<stim::ChannelSetting>& s, int sequence, bool baseline,
                 std::string& error);
-  // Empty while the stimulator can be trusted; else every reason, joined.
-  std::string trust_problem() const;
+  // Empty while the link to the stimulator works; else why not (bus-off, its heartbeat lost,
+  // its state PDO missing): the stimulator may still be applying what it was last given or
+  // holding its keep-alive baseline, and nothing it is told now may reach it.
+  std::string link_problem() const;
+  // Empty while the stimulator itself can be trusted; else every reason it gives, joined (an
+  // emergency, its keep-alive tripped, no longer operational).
+  std::string device_problem() const;
 
   CanMaster& master_;
   const config::Profile& profile_;

@@ -66,6 +66,11 @@ void NodeLink::stop() {
 }
 
 std::string NodeLink::problem() const {
+  std::string link = link_problem();
+  return link.empty() ? state_problem() : link;
+}
+
+std::string NodeLink::link_problem() const {
   if (std::string b = bus_state_problem(master_); !b.empty() && master_.bus_state() == BusState::bus_off) {
     return what_ + ": " + b;
   }
@@ -74,6 +79,12 @@ std::string NodeLink::problem() const {
     return what_ + ": heartbeat lost (silent for " + std::to_string(consumer_.silence(now) / 1'000'000) +
            " ms, timeout " + std::to_string(consumer_.timeout() / 1'000'000) + " ms)";
   }
+  return {};
+}
+
+std::string NodeLink::state_problem() const {
+  // A lost heartbeat leaves the last state it reported: that is the link's problem, not this.
+  if (consumer_.lost(master_.now())) return {};
   if (started_ && consumer_.state() != canopen::NmtState::operational) {
     return what_ + ": no longer operational (" + std::string(to_string(consumer_.state())) + ")";
   }

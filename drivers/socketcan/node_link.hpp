@@ -26,9 +26,12 @@ class NodeLink {
   // NMT enter pre-operational (outputs of a stance device go to their safe state).
   void stop();
 
-  // Empty while the node is trusted; else why not: heartbeat lost, not operational (once
-  // started), bus-off.
+  // Empty while the node is trusted; else why not: link_problem(), else state_problem().
   std::string problem() const;
+  // The link to the node: this controller bus-off, or the node's heartbeat lost.
+  std::string link_problem() const;
+  // The node itself: no longer operational once started (it reset or was stopped).
+  std::string state_problem() const;
   bool lost() const { return consumer_.lost(master_.now()); }
   const canopen::HeartbeatConsumer& heartbeat() const { return consumer_; }
   // The last emergency that was not followed by an error reset.

@@ -43,6 +43,7 @@ constexpr ModeName kModes[] = {
     {Mode::channel_failure, "channel_failure"},
     {Mode::status_error, "status_error"},
     {Mode::readback_mismatch, "readback_mismatch"},
+    {Mode::link_lost, "link_lost"},
     {Mode::fault, "fault"},
     {Mode::stuck_pulling, "stuck_pulling"},
     {Mode::stall, "stall"},
@@ -74,7 +75,7 @@ std::vector<Mode> modes_of(TargetDevice d) {
       // property of the walker as a whole.
       return {Mode::stuck, Mode::noise, Mode::drift, Mode::offset, Mode::nan, Mode::out_of_range};
     case TargetDevice::stimulator:
-      return {Mode::channel_failure, Mode::status_error, Mode::readback_mismatch};
+      return {Mode::channel_failure, Mode::status_error, Mode::readback_mismatch, Mode::link_lost};
     case TargetDevice::actuator: return {Mode::fault, Mode::stuck_pulling};
     case TargetDevice::control_loop: return {Mode::stall};
     case TargetDevice::estop_input: return {Mode::press};

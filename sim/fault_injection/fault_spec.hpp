@@ -50,6 +50,7 @@ enum class Mode : std::uint8_t {
   channel_failure,    // a channel delivers nothing and reports output_error
   status_error,       // the device (or a channel: electrode_error) reports an error
   readback_mismatch,  // the applied PW read back differs from the command by magnitude µs
+  link_lost,          // the status says the link to the stimulator is lost
   // actuator
   fault,          // reports fault; refuses to play
   stuck_pulling,  // pulls magnitude N towards `direction` and does not let go

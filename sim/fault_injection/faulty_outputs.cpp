@@ -26,7 +26,8 @@ FaultyStimulator::FaultyStimulator(std::unique_ptr<drivers::Stimulator> inner, W
     : Decorated(std::move(inner)),
       world_(world),
       faults_(specs_of(faults, TargetDevice::stimulator,
-                       {Mode::channel_failure, Mode::status_error, Mode::readback_mismatch})) {}
+                       {Mode::channel_failure, Mode::status_error, Mode::readback_mismatch,
+                        Mode::link_lost})) {}
 
 drivers::IoResult FaultyStimulator::do_write(const safety::SafeStimCommand& command) {
   last_command_ = command;
@@ -57,6 +58,10 @@ drivers::IoResult FaultyStimulator::do_read(StimulatorStatus& status) {
     if (f.mode == Mode::status_error && !f.target.channel) {
       status.device_error = true;
       status.device_error_reason = "injected status error";
+    }
+    if (f.mode == Mode::link_lost) {
+      status.link_lost = true;
+      status.link_lost_reason = "injected link loss";
     }
     for (ChannelStatus& c : status.channels) {
       if (!hits(f, c.channel)) continue;

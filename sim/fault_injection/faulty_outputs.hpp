@@ -8,7 +8,10 @@
 //                      reports electrode_error (it keeps stimulating: the status is what
 //                      failed, which is what the checks must notice);
 //   readback_mismatch  the applied PW read back differs from the command by magnitude µs
-//                      (default 20) on the channel, or on every channel.
+//                      (default 20) on the channel, or on every channel;
+//   link_lost          `stimulator`: the status says the link is lost (as the CAN driver does
+//                      on bus-off or a lost heartbeat); commands still reach the subject, as
+//                      when only the stimulator's answers are lost.
 // Actuator (target `actuator`):
 //   fault              status.fault is set and play() is refused;
 //   stuck_pulling      from the onset the actuator pulls `magnitude` N towards `direction`

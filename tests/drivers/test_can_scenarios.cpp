@@ -215,7 +215,9 @@ TEST_F(CanScenario, LostStimulatorHeartbeatIsDetected) {
     tick();
   }
   EXPECT_EQ(drivers_->set.stimulator->read(st), IoResult::error);
-  EXPECT_TRUE(st.device_error);
+  EXPECT_TRUE(st.link_lost);
+  EXPECT_NE(st.link_lost_reason.find("heartbeat lost"), std::string::npos) << st.link_lost_reason;
+  EXPECT_FALSE(st.device_error) << "a lost link is not a stimulator fault: " << st.device_error_reason;
   EXPECT_NE(drivers_->set.stimulator->last_error().find("heartbeat lost"), std::string::npos)
       << drivers_->set.stimulator->last_error();
 }

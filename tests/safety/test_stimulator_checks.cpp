@@ -3,6 +3,7 @@
 
 #include "fixtures.hpp"
 #include "safety/interlock.hpp"
+#include "safety/safety_config.hpp"
 #include "safety/stimulator_checks.hpp"
 
 namespace stance::safety::testing {
@@ -139,6 +140,28 @@ TEST_F(StimulatorCheckTest, ChannelAndDeviceErrors) {
   EXPECT_EQ(flags[FlagId::stimulator_channel_error].why,
             "stimulator channel 13 (r_gs) reports off while commanded above 0");
   EXPECT_FALSE(flags[FlagId::stimulator_device_error].raised);
+}
+
+// A lost link (bus-off, heartbeat or status missing) is its own flag, held at baseline by
+// default: nothing says the stimulator's output is wrong, and zero commanded when the link
+// returns would drop a standing subject. A device error stays stim_off, fixed.
+TEST_F(StimulatorCheckTest, LostLinkIsNotADeviceErrorAndHoldsTheBaseline) {
+  step({20.0, 20.0});
+  s.stim.link_lost = true;
+  s.stim.link_lost_reason = "stimulator (node 0x10): heartbeat lost (silent for 305 ms, timeout 300 ms)";
+  step({20.0, 20.0});
+  EXPECT_TRUE(flags[FlagId::stimulator_link_lost].raised);
+  EXPECT_EQ(flags[FlagId::stimulator_link_lost].why,
+            "link to the stimulator lost: stimulator (node 0x10): heartbeat lost (silent for 305 ms, "
+            "timeout 300 ms)");
+  EXPECT_FALSE(flags[FlagId::stimulator_device_error].raised);
+  EXPECT_EQ(default_action(FlagId::stimulator_link_lost), FaultAction::hold_baseline);
+  EXPECT_EQ(default_action(FlagId::stimulator_device_error), FaultAction::stim_off);
+  EXPECT_TRUE(action_is_fixed(FlagId::stimulator_device_error));
+  EXPECT_FALSE(action_is_fixed(FlagId::stimulator_link_lost)) << "a site may raise it";
+  s.stim.link_lost = false;
+  step({20.0, 20.0});
+  EXPECT_FALSE(flags[FlagId::stimulator_link_lost].raised);
 }
 
 TEST_F(StimulatorCheckTest, SeatedAtZeroChannelProblemsAreLeftToThePreStandChecks) {
