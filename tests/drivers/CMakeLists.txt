@@ -9,7 +9,7 @@ endif()
 
 # The CAN drivers against the simulated devices: in-process (unit) and on SocketCAN vcan0
 # (label vcan: skipped where the kernel has no CAN, required in the VM with
-# STANCE_REQUIRE_VCAN=1; see /work/notes/can_binaries.md).
+# STANCE_REQUIRE_VCAN=1; see scripts/vm/README.md).
 if(TARGET stance_can_devices)
   stance_add_test(test_can_scenarios
     SOURCES test_can_scenarios.cpp bench_in_process.cpp

@@ -1,6 +1,6 @@
 # Sourced by socketcan.sh in the guest: whole `stance run --drivers can` sessions on vcan0
 # against stance-devsim, the candump capture of them decoded with stance-candecode, and faults
-# on the real bus. Commands and expectations: /work/notes/can_binaries.md (can engineer) and
+# on the real bus. Expectations: scripts/vm/README.md and
 # docs/can_protocol.md. Uses check / ok / not_ok / need / settle from socketcan.sh.
 
 # The session script of every run: stand, two pulls, sit (23 s with the 5 s tail).
