@@ -44,7 +44,6 @@ CanStimulator::CanStimulator(CanMaster& master, const config::Profile& profile)
       readback_ = pending_;
       readback_at_ = f.timestamp;
       readback_sequence_ = s->last_sequence;
-      readback_seen_ = true;
     } else if (pending_groups_ != 0) {
       ++incomplete_status_sets_;  // a status frame lost: this SYNC's readback is not used
     }
@@ -237,10 +236,11 @@ drivers::IoResult CanStimulator::do_read(StimulatorStatus& status) {
     c.state = r.state;
     status.channels.push_back(c);
   }
-  status.stamp = readback_seen_ ? readback_at_ : 0;
+  const bool have_readback = readback_at_ >= 0;
+  status.stamp = have_readback ? readback_at_ : 0;
   // TPDO2 echoes the sequence of the last command the stimulator accepted: how many writes
   // back that is (mod 16), so the readback check compares with the command it reflects.
-  status.readback_age = readback_seen_ && written_since_start_
+  status.readback_age = have_readback && written_since_start_
                             ? ((sequence_ - 1 - readback_sequence_) & 0x0F)
                             : -1;
   status.link_lost_reason = link_problem();

@@ -74,9 +74,8 @@ class CanStimulator final : public drivers::Stimulator {
   std::uint32_t pending_groups_ = 0;  // bit g: group g's status frame since the last state frame
   std::uint64_t incomplete_status_sets_ = 0;
   std::vector<stim::ChannelReadback> readback_;  // index: channel number - 1
-  Nanos readback_at_ = -1;                       // of the state frame that committed it
+  Nanos readback_at_ = -1;  // of the state frame that committed it; -1: none yet
   int readback_sequence_ = 0;                    // the command sequence it answers
-  bool readback_seen_ = false;
   stim::StateFrame state_{};
   bool state_seen_ = false;
   Nanos state_at_ = 0;

@@ -12,12 +12,16 @@ class SimSensorNode final : public SimNode {
   SimSensorNode(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, World& world);
   void on_sync(Nanos now);
   std::uint64_t samples_sent() const { return samples_; }
+  // Off: the node answers NMT and keeps its heartbeat but sends no samples (a sensor
+  // amplifier that failed behind a live CAN interface).
+  void set_sampling(bool on) { sampling_ = on; }
 
  private:
   can::NetworkLayout layout_;
   World& world_;
   int sequence_ = 0;
   std::uint64_t samples_ = 0;
+  bool sampling_ = true;
 };
 
 // A simulated e-stop button box (estop_protocol.hpp): heartbeat, and its state on every change

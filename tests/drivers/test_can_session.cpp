@@ -175,6 +175,31 @@ TEST(CanSession, MissingDeviceIsNamedAtBringUp) {
 namespace stance::app {
 namespace {
 
+// Paced bring-up ends with one SYNC answered by every sensor: a sensor node that is up (its
+// heartbeat comes) but sends no sample fails bring-up, naming what is missing, instead of
+// faulting the first control tick as stale.
+TEST(CanSessionPaced, SensorNodeWithoutSamplesIsNamedAtBringUp) {
+  sim::SimOptions sim_options;
+  sim::can_devices::InProcessRig rig(s1(), sim_options, can::layout_for(s1()), {},
+                                     sim::can_devices::RigClock::monotonic);
+  rig.devices().sensors().set_sampling(false);
+  try {
+    CanSession s(s1(), rig.controller_bus(), LoopOptions{}, CanSessionOptions{});
+    FAIL() << "bring-up must fail when no sensor sample comes";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no sample within 1000 ms of the first SYNC from: force "
+                                         "plates walker joint angles"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace stance::app
+
+namespace stance::app {
+namespace {
+
 // The paced path of CanSession (what `stance run --drivers can` runs), in-process on the
 // monotonic clock: 1.5 s of real time, standing up. The devices run whenever the controller
 // waits for its sample, as they would in their own boxes.
