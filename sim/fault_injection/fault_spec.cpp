@@ -241,6 +241,9 @@ std::vector<SpecProblem> check_spec(const FaultSpec& s) {
   if (s.mode == Mode::channel_failure && !s.target.channel) {
     add("fault", "channel_failure needs a channel: stimulator.channel.<n>");
   }
+  if (s.mode == Mode::link_lost && s.target.channel) {
+    add("fault", "link_lost is the whole stimulator's: name 'stimulator' without a channel");
+  }
   if (s.onset < 0) add("t_s", "must be >= 0");
 
   // magnitude: required, optional or not allowed, and its range.

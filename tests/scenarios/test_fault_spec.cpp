@@ -84,7 +84,7 @@ TEST(FaultTarget, RejectsWithAMessageNamingWhatIsWrong) {
 
 TEST(FaultMode, EveryModeNameRoundTrips) {
   for (auto name : {"off", "stuck", "noise", "drift", "offset", "nan", "out_of_range", "delay",
-                    "drop", "channel_failure", "status_error", "readback_mismatch", "fault",
+                    "drop", "channel_failure", "status_error", "readback_mismatch", "link_lost", "fault",
                     "stuck_pulling", "stall", "press"}) {
     const auto m = parse_mode(name);
     ASSERT_TRUE(m) << name;
@@ -139,6 +139,9 @@ TEST(FaultRules, ParametersAreRequiredAllowedOrRefusedByMode) {
   s = spec("stimulator", Mode::channel_failure);
   EXPECT_TRUE(names(check_spec(s), "fault"));
   EXPECT_TRUE(check_spec(spec("stimulator.channel.1", Mode::channel_failure)).empty());
+  // A link is lost for the whole stimulator, never for one channel.
+  EXPECT_TRUE(names(check_spec(spec("stimulator.channel.1", Mode::link_lost)), "fault"));
+  EXPECT_TRUE(check_spec(spec("stimulator", Mode::link_lost)).empty());
 
   s = spec("actuator", Mode::stuck_pulling);
   EXPECT_TRUE(names(check_spec(s), "magnitude"));
