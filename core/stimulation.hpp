@@ -31,6 +31,10 @@ struct StimulatorStatus {
   // CAN stimulator's TPDO2) says so; -1 = unknown (the check then accepts the newest or the
   // one before, one tick of latency).
   int readback_age = -1;
+  // The stimulator is running its own keep-alive (holding its baseline or ramping it down):
+  // the applied values answer no command, so they are not compared with one. link_lost or
+  // device_error says why.
+  bool self_holding = false;
   Nanos stamp = 0;
 };
 

@@ -111,7 +111,7 @@ void StimulatorChecks::run(const StimulatorStatus& status, const CheckContext& c
   have_status_ = true;
   last_status_stamp_ = status.stamp;
   if (!new_status) return;
-  if (!output_active || written_ == 0) {
+  if (!output_active || written_ == 0 || status.self_holding) {
     flags.lower(FlagId::stimulator_readback_mismatch);
     return;
   }

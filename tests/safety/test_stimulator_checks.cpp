@@ -123,6 +123,24 @@ TEST_F(StimulatorCheckTest, AStaleStatusIsNotComparedWithNewerCommands) {
   EXPECT_FALSE(flags[FlagId::stimulator_readback_mismatch].raised);
 }
 
+// A CAN stimulator whose keep-alive tripped holds its own baseline and ignores commands: its
+// values answer none of them, so they are not called a mismatch (stim_off); link_lost (or
+// device_error, once it ramps down) reports it. The same values from a stimulator that says it
+// follows the commands are a mismatch.
+TEST_F(StimulatorCheckTest, AStimulatorHoldingItsOwnBaselineIsNotComparedWithCommands) {
+  step({20.0, 20.0});
+  step({40.0, 40.0});
+  s.stim.self_holding = true;
+  s.stim.link_lost = true;
+  for (int i = 0; i < 3; ++i) step({60.0, 60.0}, false);  // it still shows 40 us
+  EXPECT_FALSE(flags[FlagId::stimulator_readback_mismatch].raised)
+      << flags[FlagId::stimulator_readback_mismatch].why;
+  EXPECT_TRUE(flags[FlagId::stimulator_link_lost].raised);
+  s.stim.self_holding = false;
+  step({60.0, 60.0}, false);
+  EXPECT_TRUE(flags[FlagId::stimulator_readback_mismatch].raised);
+}
+
 TEST_F(StimulatorCheckTest, ChannelAndDeviceErrors) {
   step({20.0, 20.0});
   s.stim.channels[0].state = ChannelState::electrode_error;
