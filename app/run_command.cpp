@@ -251,6 +251,11 @@ int run_session(const RunOptions& opt) {
                            "lost; their readback was not used)\n",
                    static_cast<unsigned long long>(n));
     }
+    if (const std::uint64_t n = can_session->can().drivers().stimulator->keepalive_takeovers(); n > 0) {
+      std::fprintf(stderr, "CAN session: stimulator taken over from its keep-alive hold %llu "
+                           "time(s) (NMT start at the held output)\n",
+                   static_cast<unsigned long long>(n));
+    }
     if (can_session->can().skipped_ticks() > 0) {
       std::fprintf(stderr, "CAN session: %llu periods skipped to catch up with the bus clock\n",
                    static_cast<unsigned long long>(can_session->can().skipped_ticks()));

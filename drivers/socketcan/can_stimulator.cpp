@@ -96,6 +96,8 @@ drivers::IoResult CanStimulator::on_activate() {
   }
   state_seen_ = false;  // only what the stimulator says once started counts
   written_since_start_ = false;
+  last_written_.clear();
+  takeover_sent_at_ = -1;
   active_since_ = master_.now();
   return drivers::IoResult::ok;
 }
@@ -147,13 +149,17 @@ drivers::IoResult CanStimulator::do_write(const safety::SafeStimCommand& command
   master_.service();
   std::vector<stim::ChannelSetting> settings;
   std::string error;
-  if (!settings_of(command, settings, error) ||
-      !send_all(settings, sequence_, false, error)) {
+  const bool sent = settings_of(command, settings, error) && send_all(settings, sequence_, false, error);
+  // Every write takes a sequence number, sent or not: the safety monitor notes every write,
+  // and the echoed sequence must count back through the same history (readback_age).
+  sequence_ = (sequence_ + 1) & 0x0F;
+  written_since_start_ = true;
+  if (!sent) {
+    last_written_.clear();  // part of it may have gone out: nothing is known to be sent whole
     set_error(error);
     return drivers::IoResult::error;
   }
-  sequence_ = (sequence_ + 1) & 0x0F;
-  written_since_start_ = true;
+  last_written_ = std::move(settings);
   return drivers::IoResult::ok;
 }
 
@@ -215,11 +221,44 @@ std::string CanStimulator::device_problem() const {
   if (link_.active_emergency()) append(why, link_.emergency_text());
   const Nanos t = master_.now();
   const Nanos last = state_seen_ ? state_at_ : active_since_;
-  if (t - last <= layout_.heartbeat_timeout && state_seen_ && state_.mode != stim::StimMode::normal) {
+  if (t - last <= layout_.heartbeat_timeout && state_seen_ && state_.mode != stim::StimMode::normal &&
+      state_.mode != stim::StimMode::keepalive_hold) {
     append(why, "stimulator in " + std::string(stim::to_string(state_.mode)) +
                     " (its keep-alive tripped: the controller was silent)");
   }
   return why;
+}
+
+bool CanStimulator::holding_keepalive_baseline() const {
+  return state_seen_ && state_.mode == stim::StimMode::keepalive_hold &&
+         master_.now() - state_at_ <= layout_.heartbeat_timeout;
+}
+
+std::string CanStimulator::take_over_from_keepalive_hold() {
+  const std::string held = "stimulator holding its keep-alive baseline (its keep-alive tripped: "
+                           "the controller was silent)";
+  if (readback_at_ != state_at_) return held + "; not taken over before a complete status set";
+  if (last_written_.size() != readback_.size()) {
+    return held + "; not taken over before a command has been sent whole";
+  }
+  for (std::size_t i = 0; i < readback_.size(); ++i) {
+    const stim::ChannelReadback& r = readback_[i];
+    const stim::ChannelSetting& w = last_written_[i];
+    if (r.pw_us != w.pw_us || r.amplitude_da != w.amplitude_da) {
+      return held + "; not taken over while channel " + std::to_string(i + 1) + " holds " +
+             std::to_string(r.pw_us) + " us " + std::to_string(r.amplitude_da) +
+             " dA and the newest command is " + std::to_string(w.pw_us) + " us " +
+             std::to_string(w.amplitude_da) + " dA";
+    }
+  }
+  // One NMT start per state PDO that still says hold: a second is harmless, none is not.
+  if (takeover_sent_at_ >= state_at_) return held + "; NMT start sent, waiting for it to take";
+  if (IoStatus st = master_.send_nmt(canopen::NmtCommand::start, layout_.stimulator); !st) {
+    return held + "; NMT start to take it over could not be sent: " + st.error;
+  }
+  takeover_sent_at_ = master_.now();
+  ++keepalive_takeovers_;
+  return held + "; its output equals the newest command: NMT start sent to take it over";
 }
 
 drivers::IoResult CanStimulator::do_read(StimulatorStatus& status) {
@@ -244,6 +283,15 @@ drivers::IoResult CanStimulator::do_read(StimulatorStatus& status) {
                             ? ((sequence_ - 1 - readback_sequence_) & 0x0F)
                             : -1;
   status.link_lost_reason = link_problem();
+  status.self_holding = false;
+  if (status.link_lost_reason.empty() && holding_keepalive_baseline()) {
+    status.self_holding = true;
+    status.link_lost_reason = take_over_from_keepalive_hold();
+  }
+  if (state_seen_ && (state_.mode == stim::StimMode::keepalive_ramp ||
+                      state_.mode == stim::StimMode::keepalive_off)) {
+    status.self_holding = true;
+  }
   status.link_lost = !status.link_lost_reason.empty();
   status.device_error_reason = device_problem();
   status.device_error = !status.device_error_reason.empty();

@@ -2,7 +2,17 @@
 // The stimulator over CAN (stim_protocol.hpp): write() accepts only the interlock's
 // SafeStimCommand and sends it as the command PDOs; read() reports what the stimulator says
 // it applied, per channel in profile order, with device_error when it cannot be trusted
-// (heartbeat lost, keep-alive tripped, an emergency, bus-off, readback stale).
+// (an emergency, keep-alive ramping down or off, no longer operational) and link_lost when it
+// cannot be heard or reached (bus-off, heartbeat or state PDO missing) or holds its own
+// keep-alive baseline.
+//
+// Taking over after a keep-alive hold (docs/can_protocol.md, "Keep-alive"): when the
+// controller was silent (a bus-off, a stalled loop) the stimulator holds the keep-alive
+// baseline and ignores commands until NMT start. Nothing says that output is wrong, so it is
+// link_lost (hold_baseline), and once the link is back and the newest command equals what the
+// stimulator holds, channel by channel, read() sends NMT start: the next command continues
+// from exactly the held output, no output changes at the take-over, and the subject is not
+// dropped at the end of the hold. The supervisor's fault stays latched until `ack`.
 //
 // Bring-up: configure() waits for the stimulator's heartbeat, checks its channel count and PW
 // maximum (SDO read) against the profile, and writes the keep-alive times and the controller's
@@ -32,6 +42,8 @@ class CanStimulator final : public drivers::Stimulator {
   std::uint64_t frames_sent() const { return frames_sent_; }
   // State frames that closed a SYNC's status set with a group missing (the set was dropped).
   std::uint64_t incomplete_status_sets() const { return incomplete_status_sets_; }
+  // NMT starts sent to take the stimulator over from its keep-alive hold.
+  std::uint64_t keepalive_takeovers() const { return keepalive_takeovers_; }
   const NodeLink& link() const { return link_; }
 
  protected:
@@ -53,8 +65,13 @@ class CanStimulator final : public drivers::Stimulator {
   // holding its keep-alive baseline, and nothing it is told now may reach it.
   std::string link_problem() const;
   // Empty while the stimulator itself can be trusted; else every reason it gives, joined (an
-  // emergency, its keep-alive tripped, no longer operational).
+  // emergency, its keep-alive ramping down or off, no longer operational).
   std::string device_problem() const;
+  // The stimulator reports keep-alive hold in a fresh state PDO while the link works.
+  bool holding_keepalive_baseline() const;
+  // Why the stimulator is not following commands while it holds its keep-alive baseline;
+  // sends NMT start to take it over when its output equals the newest command.
+  std::string take_over_from_keepalive_hold();
 
   CanMaster& master_;
   const config::Profile& profile_;
@@ -80,6 +97,10 @@ class CanStimulator final : public drivers::Stimulator {
   bool state_seen_ = false;
   Nanos state_at_ = 0;
   Nanos active_since_ = 0;
+
+  std::vector<stim::ChannelSetting> last_written_;  // the newest command sent whole
+  std::uint64_t keepalive_takeovers_ = 0;
+  Nanos takeover_sent_at_ = -1;
 
   std::vector<stim::ChannelSetting> last_baseline_;
   Nanos baseline_sent_at_ = 0;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 #include "can_bench.hpp"
 #include "config/load.hpp"
@@ -75,6 +76,25 @@ class CanScenario : public ::testing::Test {
   void write_pw(double pw_us) {
     ASSERT_EQ(drivers_->set.stimulator->write(command(pw_us)), IoResult::ok)
         << drivers_->set.stimulator->last_error();
+  }
+  // Sends every muscle at `pw_us`, through an interlock of its own, as the keep-alive
+  // baseline (as CanSession does for the posture's baseline) and returns it.
+  safety::SafeStimCommand send_keepalive_baseline(double pw_us) {
+    const std::vector<double> base(profile_.muscles.size(), pw_us);
+    safety::Interlock baseline_interlock(profile_);
+    safety::InterlockContext ctx;
+    std::optional<safety::SafeStimCommand> b;
+    for (int i = 10; i >= 0; --i) {  // from zero, within its slew limit
+      ctx.now = t_ - from_ms(10) * i;
+      b = baseline_interlock.apply(base, ctx);
+    }
+    EXPECT_EQ(drivers_->stimulator->write_keepalive_baseline(*b), IoResult::ok);
+    return *b;
+  }
+  stim::StimMode device_mode() {
+    stim::StimMode m{};
+    bench_->with_devices([&](DeviceSimulators& d) { m = d.stimulator().keepalive().mode(); });
+    return m;
   }
   int device_output(int channel) {
     int pw = -1;
@@ -249,19 +269,7 @@ TEST_F(CanScenario, SilentControllerStimulatorHoldsBaselineThenRampsDown) {
     tick();
   }
   // The posture's baseline, lower than the command, is what the stimulator must hold.
-  int baseline = 0;
-  {
-    const std::vector<double> base(profile_.muscles.size(), commanded / 2.0);
-    safety::Interlock baseline_interlock(profile_);
-    safety::InterlockContext ctx;
-    for (int i = 10; i >= 0; --i) {  // from zero, within its slew limit
-      ctx.now = t_ - from_ms(10) * i;
-      const safety::SafeStimCommand b = baseline_interlock.apply(base, ctx);
-      if (i != 0) continue;
-      baseline = b.channels()[gs].pw_us;
-      ASSERT_EQ(drivers_->stimulator->write_keepalive_baseline(b), IoResult::ok);
-    }
-  }
+  const int baseline = send_keepalive_baseline(commanded / 2.0).channels()[gs].pw_us;
   ASSERT_GT(commanded, 20);
   ASSERT_LT(baseline, commanded);
   ASSERT_GT(baseline, 10);
@@ -300,6 +308,76 @@ TEST_F(CanScenario, SilentControllerStimulatorHoldsBaselineThenRampsDown) {
   ASSERT_EQ(drivers_->set.stimulator->write(command(200.0)), IoResult::ok);
   bench_->settle();
   EXPECT_EQ(device_output(channel), commanded);
+}
+
+// The controller falls silent for less than the hold time (a bus-off, a stalled loop) and
+// comes back: the stimulator, holding its keep-alive baseline, is reported as link_lost (not a
+// device error, not a readback mismatch) and is taken over with NMT start only once the newest
+// command equals what it holds, so that no output changes at the take-over
+// (docs/can_protocol.md, "Keep-alive").
+TEST_F(CanScenario, AStimulatorHoldingItsKeepAliveBaselineIsTakenOverAtTheHeldOutput) {
+  const std::size_t gs = index_of("r_gs");
+  ASSERT_LT(gs, profile_.muscles.size());
+  const int channel = profile_.muscles[gs].channel;
+  tick();
+  for (int i = 0; i < 10; ++i) {
+    write_pw(200.0);  // clamped to each muscle's p_max
+    tick();
+  }
+  const int commanded = command(200.0).channels()[gs].pw_us;
+  const safety::SafeStimCommand baseline = send_keepalive_baseline(commanded / 2.0);
+  const int held = baseline.channels()[gs].pw_us;
+  ASSERT_GT(held, 10);
+  ASSERT_LT(held, commanded);
+  write_pw(200.0);
+  bench_->settle();
+  ASSERT_EQ(device_output(channel), commanded);
+
+  master_->set_heartbeat_enabled(false);  // silent: no heartbeat, no command, no SYNC
+  const Nanos silent_from = t_;
+  bench_->advance_to(silent_from + from_ms(200));
+  ASSERT_EQ(device_mode(), stim::StimMode::keepalive_hold);
+  ASSERT_EQ(device_output(channel), held);
+
+  // Back, still asking for more than the stimulator holds: reported, not taken over.
+  master_->set_heartbeat_enabled(true);
+  t_ = bench_->now();
+  write_pw(200.0);
+  tick();
+  StimulatorStatus st;
+  EXPECT_EQ(drivers_->set.stimulator->read(st), IoResult::error);
+  EXPECT_TRUE(st.link_lost);
+  EXPECT_TRUE(st.self_holding);
+  EXPECT_FALSE(st.device_error) << st.device_error_reason;
+  EXPECT_NE(st.link_lost_reason.find("holding its keep-alive baseline"), std::string::npos)
+      << st.link_lost_reason;
+  EXPECT_NE(st.link_lost_reason.find("not taken over while channel"), std::string::npos)
+      << st.link_lost_reason;
+  EXPECT_EQ(drivers_->stimulator->keepalive_takeovers(), 0u);
+  EXPECT_EQ(device_mode(), stim::StimMode::keepalive_hold);
+  EXPECT_EQ(device_output(channel), held) << "commands are ignored while it holds";
+
+  // The newest command is what it holds (hold_baseline's command once it has slewed there).
+  ASSERT_EQ(drivers_->set.stimulator->write(baseline), IoResult::ok);
+  tick();
+  EXPECT_EQ(drivers_->set.stimulator->read(st), IoResult::error);
+  EXPECT_NE(st.link_lost_reason.find("NMT start sent to take it over"), std::string::npos)
+      << st.link_lost_reason;
+  EXPECT_EQ(drivers_->stimulator->keepalive_takeovers(), 1u);
+  bench_->settle();
+  EXPECT_EQ(device_mode(), stim::StimMode::normal);
+  EXPECT_EQ(device_output(channel), held) << "taking over changed no output";
+
+  // In control again: the next commands are applied and read back.
+  ASSERT_EQ(drivers_->set.stimulator->write(baseline), IoResult::ok);
+  tick();
+  EXPECT_EQ(drivers_->set.stimulator->read(st), IoResult::ok) << drivers_->set.stimulator->last_error();
+  EXPECT_FALSE(st.self_holding);
+  EXPECT_EQ(st.channels[gs].applied_pw_us, held);
+  write_pw(200.0);
+  bench_->settle();
+  EXPECT_EQ(device_output(channel), commanded);
+  EXPECT_EQ(drivers_->stimulator->keepalive_takeovers(), 1u);
 }
 
 TEST_F(CanScenario, ActuatorFaultQuickStopsEveryDriveAndIsReported) {

@@ -17,6 +17,7 @@
 #include "config/load.hpp"
 #include "drivers/socketcan/bus_load.hpp"
 #include "drivers/socketcan/protocol_decoder.hpp"
+#include "sim/can_devices/fault_schedule.hpp"
 #include "sim/can_devices/in_process_rig.hpp"
 
 namespace stance::app {
@@ -135,6 +136,48 @@ TEST(CanSession, FullSessionOverCanMatchesTheSimulatedDrivers) {
               over_can.summary.cop_rms_mm, over_can.summary.peak_cop_mm, over_can.summary.peak_walker_n,
               over_can.seconds_per_tick * 1e6, static_cast<unsigned long long>(frames),
               traffic.bits_per_s() / 1000.0, computed / 1000.0);
+}
+
+// A 1 s bus-off while the subject stands: the controller cannot send, so the stimulator's
+// keep-alive trips (100 ms) and holds its baseline. When the bus is back the supervisor is in
+// fault, hold_baseline, and the controller takes the stimulator over at the held output
+// (docs/can_protocol.md, "Taking over after a hold"): the subject stays up until the
+// operator's `sit` (8 s after the bus-off, past the 5 s hold and 3 s ramp it would otherwise
+// have run) and is seated at the end; stimulation is never switched off.
+TEST(CanSession, BusOffWhileStandingTheStimulatorIsTakenOverAndTheSubjectStaysUp) {
+  sim::SimOptions sim_options;
+  sim_options.seed = 5;
+  sim::can_devices::InProcessRig rig(s1(), sim_options, can::layout_for(s1()));
+  CanSessionOptions options;
+  options.lockstep = [&rig](Nanos t) { rig.run_until(t); };
+  CanSession session(s1(), rig.controller_bus(), LoopOptions{}, options);
+  const std::vector<TimedCommand> script = parse_command_script("1 stand\n19.5 sit\n", "test");
+  sim::can_devices::FaultSchedule faults({sim::can_devices::parse_fault("bus-off@10"),
+                                          sim::can_devices::parse_fault("restart@11")});
+  std::deque<TimedCommand> pending(script.begin(), script.end());
+  bool saw_hold_baseline_fault = false, stim_off = false, held = false;
+  for (Nanos t = session.next_time(); t <= from_seconds(24.0); t = session.next_time()) {
+    faults.apply_due(t, rig.devices(), rig.device_bus());
+    std::optional<states::Command> cmd;
+    if (!pending.empty() && pending.front().t <= t) {
+      cmd = pending.front().command;
+      pending.pop_front();
+    }
+    const TickRecord& r = session.step(cmd);
+    if (r.state == states::State::fault && r.action == safety::FaultAction::hold_baseline) {
+      saw_hold_baseline_fault = true;
+    }
+    if (r.action == safety::FaultAction::stim_off) stim_off = true;
+    if (rig.devices().stimulator().keepalive().mode() == can::stim::StimMode::keepalive_hold) held = true;
+  }
+  EXPECT_TRUE(faults.done());
+  EXPECT_TRUE(held) << "the bus-off must have tripped the keep-alive, or this test tests nothing";
+  EXPECT_EQ(session.drivers().stimulator->keepalive_takeovers(), 1u);
+  EXPECT_EQ(rig.devices().stimulator().keepalive().mode(), can::stim::StimMode::normal);
+  EXPECT_TRUE(saw_hold_baseline_fault);
+  EXPECT_FALSE(stim_off);
+  EXPECT_FALSE(rig.world().truth().fallen) << rig.world().truth().fall_reason;
+  EXPECT_EQ(rig.world().truth().phase, sim::SubjectPhase::seated) << "back in the chair";
 }
 
 TEST(CanSession, RefusesAProfileTheBusCannotCarry) {

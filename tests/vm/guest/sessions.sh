@@ -148,6 +148,13 @@ section_can_faults() {
   check "error-passive (cansend CAN_ERR_CRTL) reported by stance" \
     grep -q "error-passive" /tmp/faults-stance.out
   check "bus-off (CAN_ERR_BUSOFF) reported by stance" grep -q "bus-off" /tmp/faults-stance.out
+  # The controller cannot send while bus-off (1 s), so the stimulator's keep-alive trips and
+  # holds its baseline; once the bus is back stance takes it over at the held output
+  # (docs/can_protocol.md, "Taking over after a hold") instead of letting it ramp down.
+  check "after bus-off: stance took the stimulator over from its keep-alive hold" \
+    grep -q "stimulator taken over from its keep-alive hold" /tmp/faults-stance.out
+  check "faults session: devsim: the subject did not fall" \
+    grep -q '"stayed_upright": true' /tmp/faults-devsim.json
 
   start_devices heartbeat --fault stim-heartbeat-stop@10
   check "heartbeat session: stance run exits 0" run_controller heartbeat
