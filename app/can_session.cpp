@@ -43,27 +43,11 @@ void CanSession::await_first_samples() {
   // The control loop's stale-sample checks start with its first tick: before that, one SYNC
   // must have been answered by every sensor, so a sensor node that is missing or slow to
   // start fails bring-up (naming it) instead of faulting the first tick.
-  ForcePlateSample plates;
-  WalkerSample walker;
-  JointSample joints;
-  drivers_->set.force_plates->read(plates);
-  drivers_->set.walker->read(walker);
-  drivers_->set.joints->read(joints);
-  const std::uint32_t p0 = plates.left.sequence, w0 = walker.sequence, j0 = joints.sequence;
+  const can::CanSensorNode::SampleMark before = drivers_->sensor_node->mark();
   master_->send_sync();
-  const bool answered = master_->await(
-      [&] {
-        drivers_->set.force_plates->read(plates);
-        drivers_->set.walker->read(walker);
-        drivers_->set.joints->read(joints);
-        return plates.left.sequence != p0 && walker.sequence != w0 && joints.sequence != j0;
-      },
-      options_.first_sample_timeout);
-  if (!answered) {
-    std::string missing;
-    if (plates.left.sequence == p0) missing += " force plates";
-    if (walker.sequence == w0) missing += " walker";
-    if (joints.sequence == j0) missing += " joint angles";
+  const std::string missing =
+      drivers_->sensor_node->await_samples_after(before, options_.first_sample_timeout);
+  if (!missing.empty()) {
     throw std::runtime_error("CAN devices failed to start: no sample within " +
                              std::to_string(options_.first_sample_timeout / 1'000'000) +
                              " ms of the first SYNC from:" + missing);
@@ -97,6 +81,7 @@ const TickRecord& CanSession::step(const std::optional<states::Command>& command
     }
     if (master_->now() - now > period_) ++late_ticks_;
   }
+  const can::CanSensorNode::SampleMark before_sync = drivers_->sensor_node->mark();
   master_->send_sync();
   if (master_->bus_state() != reported_bus_state_) {
     // Error-passive and bus-off come as error frames: tell the operator when it changes.
@@ -106,16 +91,10 @@ const TickRecord& CanSession::step(const std::optional<states::Command>& command
   if (options_.lockstep) {
     options_.lockstep(now);
   } else {
-    // The devices sample at SYNC; wait (bounded) for this tick's sample to arrive.
-    ForcePlateSample plates;
-    drivers_->set.force_plates->read(plates);
-    const std::uint32_t before = plates.left.sequence;
-    master_->await(
-        [&] {
-          drivers_->set.force_plates->read(plates);
-          return plates.left.sequence != before;
-        },
-        options_.sample_wait);
+    // The devices sample at SYNC; wait (bounded) for this SYNC's whole answer, so that the
+    // tick's plates, walker and joint samples are of the same instant. A missing one costs
+    // the bound and is the stale checks' business.
+    drivers_->sensor_node->await_samples_after(before_sync, options_.sample_wait);
   }
   const TickRecord& rec = loop_->tick(now, command);
   publish_after_tick(rec);

@@ -33,4 +33,22 @@ void CanSensorNode::release() {
   if (users_ > 0 && --users_ == 0) link_.stop();
 }
 
+CanSensorNode::SampleMark CanSensorNode::mark() const {
+  return {assembler_.plates().left.sequence, assembler_.walker().sequence, assembler_.joints().sequence};
+}
+
+std::string CanSensorNode::missing_since(const SampleMark& m) const {
+  const SampleMark now = mark();
+  std::string missing;
+  if (now.plates == m.plates) missing += " force plates";
+  if (now.walker == m.walker) missing += " walker";
+  if (now.joints == m.joints) missing += " joint angles";
+  return missing;
+}
+
+std::string CanSensorNode::await_samples_after(const SampleMark& m, Nanos timeout) {
+  master_.await([&] { return missing_since(m).empty(); }, timeout);
+  return missing_since(m);
+}
+
 }  // namespace stance::can

@@ -29,6 +29,19 @@ class CanSensorNode {
   const sensor::SampleAssembler& samples() const { return assembler_; }
   const NodeLink& link() const { return link_; }
 
+  // Where the node's three latest samples stand: a SYNC has been answered once all three
+  // have moved on from a mark taken before it.
+  struct SampleMark {
+    std::uint32_t plates = 0, walker = 0, joints = 0;
+  };
+  SampleMark mark() const;
+  // The groups with no newer sample than `m`, named (" force plates walker joint angles");
+  // empty once all three have one.
+  std::string missing_since(const SampleMark& m) const;
+  // Waits (bounded, on the bus clock) for a newer sample of every group than `m`; returns
+  // missing_since(m). Bring-up and every paced tick wait through this.
+  std::string await_samples_after(const SampleMark& m, Nanos timeout);
+
  private:
   CanMaster& master_;
   NodeLink link_;

@@ -45,22 +45,15 @@ class CanScenario : public ::testing::Test {
   void tick() {
     t_ += from_ms(10);
     bench_->advance_to(t_);
-    ForcePlateSample p;
-    drivers_->set.force_plates->read(p);
-    const std::uint32_t before = p.left.sequence;
+    const CanSensorNode::SampleMark before = drivers_->sensor_node->mark();
     master_->send_sync();
     bench_->settle();
     master_->service();
     if (bench_->real_time()) {
       // On vcan the devices answer from their own thread, and under emulation not always
-      // within settle()'s 3 ms: wait (bounded) for this SYNC's sample, as CanSession does, so
-      // that each tick sees its own answer (a silent sensor node just costs the bound).
-      master_->await(
-          [&] {
-            drivers_->set.force_plates->read(p);
-            return p.left.sequence != before;
-          },
-          from_ms(100));
+      // within settle()'s 3 ms: wait (bounded) for this SYNC's samples, as CanSession does,
+      // so that each tick sees its own answer (a silent sensor node just costs the bound).
+      drivers_->sensor_node->await_samples_after(before, from_ms(100));
     }
   }
   void ticks(int n) {

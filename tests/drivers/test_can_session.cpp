@@ -256,18 +256,18 @@ TEST(CanSessionPaced, TicksOnTheBusClockWithASamplePerTick) {
   EXPECT_EQ(start % from_ms(10), 0) << "ticks sit on period boundaries of the bus clock";
   states::Command stand;
   stand.kind = states::Command::Kind::stand;
-  std::uint32_t last_seq = 0, new_samples = 0;
+  can::CanSensorNode::SampleMark last;
+  std::uint32_t whole_answers = 0;
   int n = 0;
   for (; session.next_time() < start + from_seconds(1.5); ++n) {
     const TickRecord& r = session.step(n == 10 ? std::optional<states::Command>(stand) : std::nullopt);
     EXPECT_GE(rig.controller_bus().now(), r.t) << "a tick never runs before its time";
-    ForcePlateSample p;
-    session.drivers().set.force_plates->read(p);
-    if (p.left.sequence != last_seq) ++new_samples;
-    last_seq = p.left.sequence;
+    // The tick saw a new plates, walker and joint sample: the whole answer to its SYNC.
+    if (session.drivers().sensor_node->missing_since(last).empty()) ++whole_answers;
+    last = session.drivers().sensor_node->mark();
   }
   EXPECT_EQ(n, 150);
-  EXPECT_GE(new_samples, 140u) << "one sample per tick (late ticks excepted)";
+  EXPECT_GE(whole_answers, 140u) << "every sensor's sample of each tick's SYNC (late ticks excepted)";
   EXPECT_EQ(session.loop().decision().state, states::State::stand);
   EXPECT_EQ(rig.devices().stimulator().keepalive().mode(), can::stim::StimMode::normal);
   EXPECT_EQ(session.master().endpoint().errors().total(), 0u);
