@@ -1,6 +1,7 @@
 #include "safety/safety_config_load.hpp"
 
 #include <charconv>
+#include <fstream>
 #include <cmath>
 #include <sstream>
 #include <system_error>
@@ -174,23 +175,16 @@ SafetyConfig parse_safety_config(std::string_view text, const std::string& file_
 
 SafetyConfig load_safety_config(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
+  std::ifstream in;
+  if (std::filesystem::is_regular_file(file, ec)) in.open(file, std::ios::binary);
+  if (!in.is_open() || !in) {
     Loader loader(file.string());
-    loader.problem("", file.string(), "file does not exist or is not a regular file");
+    loader.problem("", file.string(), "file does not exist, is not a regular file or cannot be read");
     return loader.finish();
   }
-  Loader loader(file.string());
-  toml::table table;
-  try {
-    table = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    std::ostringstream where;
-    where << "not valid TOML: " << e.description() << " (line " << e.source().begin.line
-          << ", column " << e.source().begin.column << ")";
-    loader.problem("", "", where.str());
-    return loader.finish();
-  }
-  return load_table(table, loader);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_safety_config(text.str(), file.string());
 }
 
 std::filesystem::path default_safety_config_path() {

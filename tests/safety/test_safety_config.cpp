@@ -132,6 +132,19 @@ TEST(SafetyConfig, MissingFileAndSyntaxErrors) {
   const auto p = problems_of("[actions\n");
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].rule.rfind("not valid TOML", 0), 0u) << p[0].rule;
+  // From a file: the problem names the file and the line.
+  const std::filesystem::path bad = std::filesystem::temp_directory_path() / "stance_bad_safety.toml";
+  std::ofstream(bad) << "[flags]\n[actions\n";
+  try {
+    load_safety_config(bad);
+    ADD_FAILURE() << "a syntax error must be refused";
+  } catch (const config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(bad.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("not valid TOML"), std::string::npos) << what;
+    EXPECT_NE(what.find("line 2"), std::string::npos) << what;
+  }
+  std::filesystem::remove(bad);
 }
 
 TEST(SafetyConfig, ValidateRejectsACodeBuiltConfigBelowTheMinimum) {
