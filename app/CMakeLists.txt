@@ -3,6 +3,7 @@ add_library(stance_app STATIC
   check_config_command.cpp
   command_script.cpp
   control_loop.cpp
+  loop_watchdog.cpp
   motion_signals.cpp
   recorder.cpp
   run_command.cpp
@@ -14,11 +15,14 @@ add_library(stance_app STATIC
   sim_session.cpp
   status_line.cpp
   console_input.cpp
+  realtime.cpp
   terminal.cpp
+  tick_timing.cpp
   trial_command.cpp
   trial_runner.cpp)
 target_link_libraries(stance_app PUBLIC
-  stance_sim stance_states stance_control stance_safety stance_safety_config stance_protocol stance_config
+  stance_sim stance_states stance_control stance_safety stance_safety_config stance_safety_watchdog_thread
+  stance_protocol stance_config
   stance_drivers stance_core fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   stance_warnings)
 # `stance run --drivers can`: the CAN composition (drivers/socketcan/).

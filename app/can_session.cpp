@@ -18,6 +18,7 @@ CanSession::CanSession(const config::Profile& profile, can::CanBus& bus,
       options_(options),
       baseline_interlock_(profile),
       period_(control_period(profile.control.rate_hz)) {
+  timing_.period = period_;
   const can::NetworkLayout layout = can::layout_for(profile);
   if (std::string p = can::bus_load_problem(layout, profile.control.rate_hz); !p.empty()) {
     throw std::runtime_error(p);
@@ -79,8 +80,8 @@ const TickRecord& CanSession::step(const std::optional<states::Command>& command
       master_->service();
       std::this_thread::sleep_for(std::chrono::nanoseconds(std::min<Nanos>(now - master_->now(), from_ms(1))));
     }
-    if (master_->now() - now > period_) ++late_ticks_;
   }
+  const Nanos started = options_.lockstep ? now : master_->now();
   const can::CanSensorNode::SampleMark before_sync = drivers_->sensor_node->mark();
   master_->send_sync();
   if (master_->bus_state() != reported_bus_state_) {
@@ -102,6 +103,10 @@ const TickRecord& CanSession::step(const std::optional<states::Command>& command
     options_.lockstep(now);
     drivers_->actuator->poll();  // an SDO answer may release a pull's target at once
     options_.lockstep(now);
+  } else {
+    const Nanos took = master_->now() - started;
+    timing_.add(started - now, took);
+    if (options_.measured_overrun_check) loop_->note_tick_duration(took);
   }
   return rec;
 }
@@ -136,7 +141,8 @@ void CanSession::publish_after_tick(const TickRecord& rec) {
 }
 
 SocketCanSession::SocketCanSession(const config::Profile& profile, const std::string& interface,
-                                   const LoopOptions& loop_options, double time_scale) {
+                                   const LoopOptions& loop_options, double time_scale,
+                                   bool measured_overrun_check) {
   can::SocketCanOptions o;
   o.clock_origin = can::monotonic_now();
   o.time_scale = time_scale;
@@ -144,7 +150,9 @@ SocketCanSession::SocketCanSession(const config::Profile& profile, const std::st
   std::unique_ptr<can::SocketCanBus> bus = can::SocketCanBus::open(interface, o, error);
   if (!bus) throw std::runtime_error(error);
   bus_ = std::move(bus);
-  session_ = std::make_unique<CanSession>(profile, *bus_, loop_options, CanSessionOptions{});
+  CanSessionOptions options;
+  options.measured_overrun_check = measured_overrun_check;
+  session_ = std::make_unique<CanSession>(profile, *bus_, loop_options, options);
 }
 
 SocketCanSession::~SocketCanSession() = default;

@@ -18,6 +18,7 @@
 
 #include "app/control_loop.hpp"
 #include "app/session.hpp"
+#include "app/tick_timing.hpp"
 #include "config/profile.hpp"
 #include "drivers/socketcan/can_driver_set.hpp"
 #include "drivers/socketcan/can_master.hpp"
@@ -31,6 +32,11 @@ struct CanSessionOptions {
   // paced: bring-up sends one SYNC and waits this long for every sensor's first sample
   Nanos first_sample_timeout = from_seconds(1.0);
   bool log_protocol_errors = true;      // rejected frames to stderr as they happen
+  // paced: each tick's measured work time feeds the loop's overrun check (loop_overrun).
+  // Set under SCHED_FIFO (--rt-priority), where a tick longer than its period is the loop's
+  // own doing; time-shared, the scheduler's preemptions would dominate it (they are still
+  // measured, in timing()).
+  bool measured_overrun_check = false;
 };
 
 class CanSession final : public Session {
@@ -48,8 +54,8 @@ class CanSession final : public Session {
 
   can::CanMaster& master() { return *master_; }
   can::CanDrivers& drivers() { return *drivers_; }
-  // Ticks that began later than their time by more than a period (paced only).
-  std::uint64_t late_ticks() const { return late_ticks_; }
+  // Paced only: how late each tick started on the bus clock and how long its work took.
+  const TickTiming& timing() const { return timing_; }
   // Periods skipped because the session fell more than a period behind the bus clock.
   std::uint64_t skipped_ticks() const { return skipped_ticks_; }
 
@@ -66,7 +72,7 @@ class CanSession final : public Session {
   Nanos period_ = 0;
   Nanos first_tick_ = 0;
   std::uint64_t ticks_ = 0;
-  std::uint64_t late_ticks_ = 0;
+  TickTiming timing_;
   std::uint64_t skipped_ticks_ = 0;
   Nanos last_ramp_start_ = -1;
   can::BusState reported_bus_state_ = can::BusState::ok;
@@ -77,9 +83,11 @@ class CanSession final : public Session {
 class SocketCanSession final : public Session {
  public:
   // Throws std::runtime_error with the reason (no SocketCAN, no such interface, a device
-  // missing...). `time_scale`: SocketCanOptions::time_scale (1 on hardware).
+  // missing...). `time_scale`: SocketCanOptions::time_scale (1 on hardware);
+  // `measured_overrun_check`: CanSessionOptions::measured_overrun_check.
   SocketCanSession(const config::Profile& profile, const std::string& interface,
-                   const LoopOptions& loop_options, double time_scale = 1.0);
+                   const LoopOptions& loop_options, double time_scale = 1.0,
+                   bool measured_overrun_check = false);
   ~SocketCanSession() override;
   const TickRecord& step(const std::optional<states::Command>& command) override {
     return session_->step(command);

@@ -65,6 +65,11 @@ class ControlLoop {
   void write_from_watchdog(const safety::SafeStimCommand& hold);
   void note_watchdog_firing(const safety::WatchdogFiring& firing,
                             const safety::SafeStimCommand& written);
+  // The period and margin a watchdog of this loop keeps (config/safety.toml).
+  safety::WatchdogConfig watchdog_config() const { return {period_, options_.safety.watchdog_margin}; }
+  // Holds the stimulator against the watchdog's writes while a simulated subject reads what
+  // it was given (SimSession advancing its physics).
+  std::unique_lock<std::mutex> lock_stimulator() { return std::unique_lock(stimulator_mutex_); }
 
  private:
   void read_sensors();

@@ -41,6 +41,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_flag("--no-walker", no_walker, "The simulated subject has no walker to hold");
   run_cmd->add_flag("--paced", run.paced, "Pace the loop in real time (default: lock-step)");
+  run_cmd->add_option("--rt-priority", run.rt_priority,
+                      "Real-time runs (--paced, --interactive, --drivers can): the control loop "
+                      "runs SCHED_FIFO at this priority with memory locked (mlockall), and a tick "
+                      "whose work overruns its period faults (loop_overrun); its watchdog thread "
+                      "runs one above. Needs root or CAP_SYS_NICE. Tick lateness is measured and "
+                      "reported either way")
+      ->check(CLI::Range(1, 97));
   run_cmd->add_option("--commands", run.commands_file,
                       "Timed command script ('<t_s> <command>' per line) instead of the built-in "
                       "session");

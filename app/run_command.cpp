@@ -16,6 +16,8 @@
 #include "app/can_session.hpp"
 #include "app/command_script.hpp"
 #include "app/console_input.hpp"
+#include "app/loop_watchdog.hpp"
+#include "app/realtime.hpp"
 #include "app/terminal.hpp"
 #include "app/recorder.hpp"
 #include "app/session_summary.hpp"
@@ -118,6 +120,10 @@ int run_session(const RunOptions& opt) {
       telemetry::resolve_telemetry_config(opt.telemetry, profile.control.rate_hz);
 
   const bool interactive = opt.interactive;
+  if (opt.rt_priority != 0 && !(opt.paced || interactive || opt.drivers == "can")) {
+    throw std::runtime_error("--rt-priority needs a real-time run (--paced, --interactive or "
+                             "--drivers can): a lock-step run has no deadlines to keep");
+  }
   std::vector<TimedCommand> script;
   if (!interactive) {
     script = opt.commands_file.empty() ? builtin_session(profile, opt.seed)
@@ -154,7 +160,7 @@ int run_session(const RunOptions& opt) {
   std::unique_ptr<SocketCanSession> can_session;
   if (can_drivers) {
     can_session = std::make_unique<SocketCanSession>(profile, opt.can_if, loop_options,
-                                                     opt.can_time_scale);
+                                                     opt.can_time_scale, opt.rt_priority > 0);
   } else {
     sim_session = std::make_unique<SimSession>(profile, sim_options, loop_options);
   }
@@ -176,11 +182,24 @@ int run_session(const RunOptions& opt) {
                  "SPACE or ESC is estop at once; 'quit' when seated.\n");
   }
 
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto wall_ns = [wall_start] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() -
+                                                                 wall_start).count();
+  };
+  // Real time: once every other thread (telemetry, DDS) has started, since threads inherit
+  // the policy of their creator; the watchdog thread, created next, one above the loop.
+  if (opt.rt_priority > 0) enter_realtime(opt.rt_priority + 1);
+  std::unique_ptr<LoopWatchdog> watchdog;
+  if (paced && sim_session) watchdog = std::make_unique<LoopWatchdog>(sim_session->loop(), wall_ns);
+  if (opt.rt_priority > 0) set_thread_fifo_priority(opt.rt_priority);
+  TickTiming sim_timing;  // the paced simulated session's; a CAN session measures its own
+  sim_timing.period = control_period(profile.control.rate_hz);
+
   SummaryBuilder summary;
   // Without a duration (interactive) the session runs until the operator quits when seated.
   const bool open_ended = !duration_s.has_value();
   const Nanos end = open_ended ? std::numeric_limits<Nanos>::max() : from_seconds(*duration_s);
-  const auto wall_start = std::chrono::steady_clock::now();
   Nanos next_status = 0;
   bool stopping = false;
 
@@ -193,8 +212,21 @@ int run_session(const RunOptions& opt) {
       cmd = estop;  // Ctrl-C stops stimulation first, then the program
       stopping = true;
     }
-    if (paced) std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(t));
+    Nanos started = 0;
+    if (paced) {
+      std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(t));
+      started = wall_ns();
+    }
+    if (watchdog) watchdog->before_tick();
     const TickRecord& rec = session.step(cmd);
+    if (watchdog) watchdog->after_tick();
+    if (paced) {
+      const Nanos took = wall_ns() - started;
+      sim_timing.add(started - t, took);
+      // Under SCHED_FIFO a tick longer than its period is the loop's own doing: the overrun
+      // check (loop_overrun) sees it at the next tick. Time-shared, it is only measured.
+      if (opt.rt_priority > 0) sim_session->loop().note_tick_duration(took);
+    }
     if (telemetry) telemetry->offer(rec, session.loop().decision(), session.loop().events());
     if (interactive && feed.is_tty() && !session.loop().events().empty()) std::fputc('\n', stdout);
     print_events(session.loop());
@@ -242,10 +274,6 @@ int run_session(const RunOptions& opt) {
                    static_cast<unsigned long long>(rejected.total()),
                    static_cast<unsigned long long>(rejected.undocumented()));
     }
-    if (can_session->can().late_ticks() > 0) {
-      std::fprintf(stderr, "CAN session: %llu ticks started more than a period late\n",
-                   static_cast<unsigned long long>(can_session->can().late_ticks()));
-    }
     if (const std::uint64_t n = can_session->can().drivers().stimulator->incomplete_status_sets(); n > 0) {
       std::fprintf(stderr, "CAN session: %llu stimulator status sets incomplete (a status frame "
                            "lost; their readback was not used)\n",
@@ -261,7 +289,12 @@ int run_session(const RunOptions& opt) {
                    static_cast<unsigned long long>(can_session->can().skipped_ticks()));
     }
   }
-  const SessionSummary s = summary.finish();
+  SessionSummary s = summary.finish();
+  if (can_session) {
+    s.timing = summarize(can_session->can().timing(), opt.rt_priority);
+  } else if (paced) {
+    s.timing = summarize(sim_timing, opt.rt_priority);
+  }
   std::printf("%s", format_summary(s).c_str());
   if (!opt.summary_json_file.empty()) {
     std::ofstream out(opt.summary_json_file);

@@ -18,6 +18,7 @@ struct RunOptions {
   double gain_scale = 1.0;  // multiplies every PID gain, as stance trial --gain-scale
   bool walker = true;
   bool paced = false;
+  int rt_priority = 0;  // > 0: SCHED_FIFO at this priority with memory locked (app/realtime.hpp)
   bool interactive = false;
   std::string commands_file;  // timed script instead of the built-in session
   std::string record_file;

@@ -69,6 +69,23 @@ SessionSummary SummaryBuilder::finish() const {
   return s;
 }
 
+SessionSummary::Timing summarize(const TickTiming& t, int rt_priority) {
+  const auto us = [](Nanos v) { return static_cast<double>(v) / 1e3; };
+  SessionSummary::Timing out;
+  out.ticks = t.lateness.count();
+  out.rt_priority = rt_priority;
+  out.late_p50_us = us(t.lateness.percentile(0.5));
+  out.late_p99_us = us(t.lateness.percentile(0.99));
+  out.late_p999_us = us(t.lateness.percentile(0.999));
+  out.late_max_us = us(t.lateness.max());
+  out.took_p50_us = us(t.duration.percentile(0.5));
+  out.took_p99_us = us(t.duration.percentile(0.99));
+  out.took_max_us = us(t.duration.max());
+  out.late_by_a_period = t.late_by_a_period;
+  out.overran = t.overran;
+  return out;
+}
+
 std::string to_json(const SessionSummary& s) {
   nlohmann::ordered_json j;
   j["stayed_upright"] = s.stayed_upright;
@@ -82,6 +99,20 @@ std::string to_json(const SessionSummary& s) {
   j["clamped_ticks"] = s.clamped_ticks;
   j["duration_s"] = s.duration_s;
   j["final_state"] = s.final_state;
+  if (s.timing) {
+    const SessionSummary::Timing& t = *s.timing;
+    nlohmann::ordered_json tj;
+    tj["ticks"] = t.ticks;
+    tj["rt_priority"] = t.rt_priority;
+    tj["late_us"] = {{"p50", t.late_p50_us}, {"p99", t.late_p99_us}, {"p999", t.late_p999_us},
+                     {"max", t.late_max_us}};
+    tj["took_us"] = {{"p50", t.took_p50_us}, {"p99", t.took_p99_us}, {"max", t.took_max_us}};
+    tj["late_by_a_period"] = t.late_by_a_period;
+    tj["overran"] = t.overran;
+    j["timing"] = tj;
+  } else {
+    j["timing"] = nullptr;  // lock-step: virtual time has no deadlines
+  }
   return j.dump(2) + "\n";
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/tick_record.hpp"
+#include "app/tick_timing.hpp"
 
 namespace stance::app {
 
@@ -22,7 +23,19 @@ struct SessionSummary {
   std::size_t clamped_ticks = 0;
   double duration_s = 0.0;
   std::string final_state;
+  // Paced runs only (lock-step has no deadlines): how late the ticks started and how long
+  // their work took, in microseconds, and the loop's SCHED_FIFO priority (0: time-shared).
+  struct Timing {
+    std::uint64_t ticks = 0;
+    int rt_priority = 0;
+    double late_p50_us = 0, late_p99_us = 0, late_p999_us = 0, late_max_us = 0;
+    double took_p50_us = 0, took_p99_us = 0, took_max_us = 0;
+    std::uint64_t late_by_a_period = 0, overran = 0;
+  };
+  std::optional<Timing> timing;
 };
+
+SessionSummary::Timing summarize(const TickTiming& t, int rt_priority);
 
 class SummaryBuilder {
  public:

@@ -36,7 +36,11 @@ SimSession::SimSession(const config::Profile& profile, const sim::SimOptions& si
 const TickRecord& SimSession::step(const std::optional<states::Command>& command) {
   now_ = static_cast<Nanos>(ticks_) * period_;
   ++ticks_;
-  world_->advance_to(now_);
+  {
+    // A watchdog thread (app/loop_watchdog.hpp) may write the stimulator meanwhile.
+    const std::unique_lock lock = loop_->lock_stimulator();
+    world_->advance_to(now_);
+  }
   const states::State before = loop_->decision().state;
   const bool ramp_before = loop_->decision().ramp;
   const TickRecord& rec = loop_->tick(now_, command);

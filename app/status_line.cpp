@@ -43,6 +43,17 @@ std::string format_summary(const SessionSummary& s) {
   out += fmt::format("  pulls            {}\n", s.pulls);
   out += fmt::format("  clamped ticks    {}\n", s.clamped_ticks);
   out += fmt::format("  final state      {} at {:.2f} s\n", s.final_state, s.duration_s);
+  if (s.timing) {
+    const SessionSummary::Timing& t = *s.timing;
+    out += fmt::format("  tick start late  p50 {:.0f} us, p99 {:.0f} us, p99.9 {:.0f} us, max {:.0f} us "
+                       "({} ticks, {}; {} over a period late)\n",
+                       t.late_p50_us, t.late_p99_us, t.late_p999_us, t.late_max_us, t.ticks,
+                       t.rt_priority > 0 ? fmt::format("SCHED_FIFO {}", t.rt_priority)
+                                         : std::string("time-shared"),
+                       t.late_by_a_period);
+    out += fmt::format("  tick work        p50 {:.0f} us, p99 {:.0f} us, max {:.0f} us ({} over a period)\n",
+                       t.took_p50_us, t.took_p99_us, t.took_max_us, t.overran);
+  }
   return out;
 }
 

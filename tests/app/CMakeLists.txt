@@ -1,6 +1,6 @@
 stance_add_test(test_app
   SOURCES test_console_input.cpp test_command_script.cpp test_session.cpp test_recorder.cpp
-          test_trial.cpp
+          test_trial.cpp test_tick_timing.cpp
   LIBS stance_app
   LABELS unit)
 
@@ -13,3 +13,7 @@ target_compile_definitions(test_cli PRIVATE STANCE_EXE="$<TARGET_FILE:stance>")
 stance_add_test(test_interactive SOURCES test_interactive.cpp LIBS util LABELS integration)
 add_dependencies(test_interactive stance)
 target_compile_definitions(test_interactive PRIVATE STANCE_EXE="$<TARGET_FILE:stance>")
+
+# `stance run --paced`'s watchdog thread beside a simulated session: real threads, also run
+# under ThreadSanitizer (ctest -L threads).
+stance_add_test(test_loop_watchdog SOURCES test_loop_watchdog.cpp LIBS stance_app LABELS threads)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -44,7 +45,8 @@ TEST(Cli, HelpNamesEveryRunOption) {
   const Result r = run("run --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* opt : {"--subject", "--seed", "--duration", "--stimulation", "--no-walker",
-                          "--paced", "--record", "--summary-json", "--commands", "--interactive"}) {
+                          "--paced", "--rt-priority", "--record", "--summary-json", "--commands",
+                          "--interactive"}) {
     EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
   }
 }
@@ -117,6 +119,41 @@ TEST(Cli, CanTimeScaleIsRefusedOutsideACanSession) {
   r = run("run --drivers can --can-time-scale 0 --no-telemetry");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("--can-time-scale"), std::string::npos) << r.output;
+}
+
+// A paced run measures how late its ticks start and how long they take; --rt-priority runs
+// the loop SCHED_FIFO with memory locked, and is refused where there is no real time.
+TEST(Cli, PacedRunsReportTickTimingAndRtPriorityIsRefusedInLockStep) {
+  Result r = run("run --rt-priority 10 --duration 1 --quiet --no-telemetry");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--rt-priority needs a real-time run"), std::string::npos) << r.output;
+  EXPECT_NE(run("run --paced --rt-priority 99 --duration 1 --quiet --no-telemetry").exit_code, 0)
+      << "99 is the kernel's";
+
+  const auto lockstep = tmp("lockstep.json");
+  ASSERT_EQ(run("run --duration 1 --quiet --no-telemetry --summary-json " + lockstep.string()).exit_code, 0);
+  EXPECT_NE(slurp(lockstep).find("\"timing\": null"), std::string::npos) << slurp(lockstep);
+
+  const auto shared = tmp("paced.json");
+  r = run("run --paced --duration 1 --quiet --no-telemetry --summary-json " + shared.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("tick start late  p50"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("time-shared"), std::string::npos) << r.output;
+  const std::string s = slurp(shared);
+  EXPECT_NE(s.find("\"ticks\": 101"), std::string::npos) << "0 to 1 s at 100 Hz: " << s;
+  EXPECT_NE(s.find("\"rt_priority\": 0"), std::string::npos) << s;
+
+  const auto fifo = tmp("fifo.json");
+  r = run("run --paced --rt-priority 10 --duration 1 --quiet --no-telemetry --summary-json " +
+          fifo.string());
+  if (geteuid() != 0) {  // without the privilege: refused, naming what it needs
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find("CAP_"), std::string::npos) << r.output;
+    return;
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("SCHED_FIFO 10"), std::string::npos) << r.output;
+  EXPECT_NE(slurp(fifo).find("\"rt_priority\": 10"), std::string::npos) << slurp(fifo);
 }
 
 TEST(Cli, CommandScriptErrorsNameTheLine) {

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace {
 
@@ -78,8 +79,21 @@ class PtyProcess {
   std::string out_;
 };
 
+// The fault this test expects is the e-stop's. A paced run's watchdog thread faults the
+// session (hold_baseline) when a tick is over 100 ms late, which a time-shared process on a
+// loaded 2-core CI machine can be (measured: docs/realtime.md); as root the session runs at
+// SCHED_FIFO, as a bedside run would, so only the VM's own hiccups can delay it.
+std::vector<std::string> interactive_session(const char* duration_s) {
+  std::vector<std::string> argv{STANCE_EXE, "run", "--interactive", "--duration", duration_s};
+  if (geteuid() == 0) {
+    argv.emplace_back("--rt-priority");
+    argv.emplace_back("10");
+  }
+  return argv;
+}
+
 TEST(Interactive, TypedCommandsRunAndSpaceIsEstopWithoutEnter) {
-  PtyProcess p({STANCE_EXE, "run", "--interactive", "--duration", "12"});
+  PtyProcess p(interactive_session("12"));
   ASSERT_TRUE(p.started());
   ASSERT_TRUE(p.wait_for("SPACE or ESC", std::chrono::seconds(10))) << p.output();
   p.type("stand\r");
@@ -94,7 +108,7 @@ TEST(Interactive, TypedCommandsRunAndSpaceIsEstopWithoutEnter) {
 }
 
 TEST(Interactive, QuitIsRefusedWhileStanding) {
-  PtyProcess p({STANCE_EXE, "run", "--interactive", "--duration", "8"});
+  PtyProcess p(interactive_session("8"));
   ASSERT_TRUE(p.started());
   ASSERT_TRUE(p.wait_for("SPACE or ESC", std::chrono::seconds(10))) << p.output();
   p.type("stand\r");
