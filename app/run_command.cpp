@@ -253,6 +253,9 @@ int run_session(const RunOptions& opt) {
       }
     }
   }
+  // The loop has ended: no deadline is pending, and shutting down (telemetry, files) may take
+  // longer than the watchdog's margin.
+  watchdog.reset();
   if (interactive && feed.is_tty()) std::fputc('\n', stdout);
   if (recorder) recorder->close();
   if (telemetry) {
