@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--rt-priority", run.rt_priority,
                       "Real-time runs (--paced, --interactive, --drivers can): the control loop "
                       "runs SCHED_FIFO at this priority with memory locked (mlockall), and a tick "
-                      "whose work overruns its period faults (loop_overrun); its watchdog thread "
+                      "whose work overruns its period faults (loop_overrun); a simulated session's watchdog thread "
                       "runs one above. Needs root or CAP_SYS_NICE. Tick lateness is measured and "
                       "reported either way")
       ->check(CLI::Range(1, 97));
