@@ -37,6 +37,11 @@ CanSensorNode::SampleMark CanSensorNode::mark() const {
   return {assembler_.plates().left.sequence, assembler_.walker().sequence, assembler_.joints().sequence};
 }
 
+bool CanSensorNode::answered_since(const SampleMark& m) const {
+  const SampleMark now = mark();
+  return now.plates != m.plates && now.walker != m.walker && now.joints != m.joints;
+}
+
 std::string CanSensorNode::missing_since(const SampleMark& m) const {
   const SampleMark now = mark();
   std::string missing;
@@ -47,7 +52,7 @@ std::string CanSensorNode::missing_since(const SampleMark& m) const {
 }
 
 std::string CanSensorNode::await_samples_after(const SampleMark& m, Nanos timeout) {
-  master_.await([&] { return missing_since(m).empty(); }, timeout);
+  if (master_.await([&] { return answered_since(m); }, timeout)) return {};
   return missing_since(m);
 }
 

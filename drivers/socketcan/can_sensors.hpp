@@ -35,6 +35,8 @@ class CanSensorNode {
     std::uint32_t plates = 0, walker = 0, joints = 0;
   };
   SampleMark mark() const;
+  // Every group has a newer sample than `m` (no allocation: polled while waiting).
+  bool answered_since(const SampleMark& m) const;
   // The groups with no newer sample than `m`, named (" force plates walker joint angles");
   // empty once all three have one.
   std::string missing_since(const SampleMark& m) const;

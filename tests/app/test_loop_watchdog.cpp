@@ -60,12 +60,16 @@ TEST(LoopWatchdog, APausedPacedSimSessionIsHeldAtItsBaselineAndFaultsOnResume) {
   EXPECT_EQ(resumed.state, states::State::fault);
   EXPECT_EQ(resumed.action, safety::FaultAction::hold_baseline);
   EXPECT_NE(resumed.active_flags.find("watchdog_expired"), std::string::npos) << resumed.active_flags;
-  // Catching up (ticks back to back until the schedule is met) does not fire it again.
-  for (int i = 0; i < 40; ++i) {
+  // Catching up (ticks back to back, their scheduled times still behind the clock) does not
+  // fire it again: the deadline runs from when a tick ran, and 30 ms is well inside it. (Ten
+  // ticks are 100 ms of schedule, so their scheduled times stay ~200 ms behind the clock.)
+  for (int i = 0; i < 10; ++i) {
     watchdog.before_tick();
     session.step(std::nullopt);
     watchdog.after_tick();
   }
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  watchdog.before_tick();
   EXPECT_EQ(watchdog.firings(), 1u);
   EXPECT_EQ(session.loop().decision().state, states::State::fault) << "latched until ack";
 }

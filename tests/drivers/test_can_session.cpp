@@ -263,7 +263,7 @@ TEST(CanSessionPaced, TicksOnTheBusClockWithASamplePerTick) {
     const TickRecord& r = session.step(n == 10 ? std::optional<states::Command>(stand) : std::nullopt);
     EXPECT_GE(rig.controller_bus().now(), r.t) << "a tick never runs before its time";
     // The tick saw a new plates, walker and joint sample: the whole answer to its SYNC.
-    if (session.drivers().sensor_node->missing_since(last).empty()) ++whole_answers;
+    if (session.drivers().sensor_node->answered_since(last)) ++whole_answers;
     last = session.drivers().sensor_node->mark();
   }
   EXPECT_EQ(n, 150);
