@@ -3,6 +3,7 @@
 // pure core (control/, states/, safety/) reads these and never sees TOML.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -28,6 +29,32 @@ struct Muscle {
   std::optional<double> electrode_area_mm2;  // enables the Shannon charge-density check
   int threshold_us = 0;   // recruitment curve: no force below, full force at saturation
   int saturation_us = 0;
+  // Multiplies the moments this electrode's muscle makes in the simulated subject (as
+  // sim/muscle_table.cpp defines them): a model parameter that stance-design identify fits,
+  // bounded by config/model_bounds.toml. 1 = seed 000 Table I's strength.
+  double strength_scale = 1.0;
+};
+
+// The simulated subject's arms on the walker (sim/upper_extremity.hpp, seed 000 §II.E): free
+// model parameters, data so that stance-design identify can fit them to a recording. The
+// defaults are the values sim/upper_extremity.hpp documents and justifies; a profile without
+// an [upper_extremity] table simulates exactly as before. Bounds: config/model_bounds.toml.
+struct UpperExtremityModel {
+  double delay_s = 0.100;
+  double kp_n_per_m = 327.0;
+  double ki_n_per_m_s = 37.0;
+  double kd_n_s_per_m = 100.0;
+  double intrinsic_stiffness_n_per_m = 100.0;
+  double intrinsic_damping_n_s_per_m = 40.0;
+  double force_cap_bw = 0.30;
+  bool operator==(const UpperExtremityModel&) const = default;
+};
+
+// Where a profile written by stance-design came from ([provenance]: the recording's SHA-256,
+// what was fitted or tuned, the fit errors, the date, the command line). A record, not
+// configuration: the keys are free and nothing reads them to run; check-config prints them.
+struct Provenance {
+  std::vector<std::pair<std::string, std::string>> entries;  // key, value rendered as TOML
 };
 
 struct PidGains {
@@ -102,6 +129,8 @@ struct Profile {
   std::vector<Posture> postures;         // "erect" is always present
   std::vector<Muscle> muscles;
   ForcePlatePlacement plates;
+  UpperExtremityModel upper_extremity;
+  std::optional<Provenance> provenance;
   SiteLimits limits;  // the site limits, narrowed where the profile's [limits] says so
   std::string source_file;
 

@@ -63,7 +63,7 @@ MuscleBank::MuscleBank(const std::vector<config::Muscle>& muscles, const MuscleP
     u.saturation_us = m.saturation_us;
     u.calibrated_amplitude_ma = m.amplitude_ma;
     u.surface = m.electrode == config::Electrode::surface;
-    u.share = electrode_fraction(parsed.abbrev, m.electrode);
+    u.share = electrode_fraction(parsed.abbrev, m.electrode) * m.strength_scale;
     if (!(u.saturation_us > u.threshold_us) || u.threshold_us < 0.0) {
       throw std::invalid_argument("simulated subject: muscle " + m.name + ": saturation_us (" +
                                   std::to_string(m.saturation_us) +

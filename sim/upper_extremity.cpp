@@ -6,6 +6,18 @@
 
 namespace stance::sim {
 
+UpperExtremityParams upper_extremity_params(const config::UpperExtremityModel& model) {
+  UpperExtremityParams p;
+  p.delay_s = model.delay_s;
+  p.kp = model.kp_n_per_m;
+  p.ki = model.ki_n_per_m_s;
+  p.kd = model.kd_n_s_per_m;
+  p.intrinsic_k = model.intrinsic_stiffness_n_per_m;
+  p.intrinsic_b = model.intrinsic_damping_n_s_per_m;
+  p.max_force_fraction_bw = model.force_cap_bw;
+  return p;
+}
+
 UpperExtremity::UpperExtremity(const UpperExtremityParams& params, double body_weight_n,
                                double dt_s)
     : params_(params), dt_s_(dt_s) {

@@ -46,6 +46,7 @@
 // integral's sign (a rightward pull would then move the CoP left).
 #include <vector>
 
+#include "config/profile.hpp"
 #include "core/geometry.hpp"
 
 namespace stance::sim {
@@ -67,6 +68,9 @@ struct UpperExtremityParams {
   // The subject moves to a new reference posture with a lag (first-order), s.
   double target_follow_s = 0.3;
 };
+
+// The profile's [upper_extremity] parameters over the defaults above (the rest stay).
+UpperExtremityParams upper_extremity_params(const config::UpperExtremityModel& model);
 
 class UpperExtremity {
  public:

@@ -79,7 +79,7 @@ World::World(const config::Profile& profile, const SimOptions& options)
       cor_model_(body_, profile.plates.left_center_m.y, profile.plates.right_center_m.y,
                  waist_above_hip(body_)),
       knee_model_(body_, KneeParams{}),
-      ue_(UpperExtremityParams{}, body_.weight_n(), dt_s_),
+      ue_(upper_extremity_params(profile.upper_extremity), body_.weight_n(), dt_s_),
       ankle_noise_(derive_seed(options.seed, 1), kAnkleNoiseNm * options.postural_noise_scale),
       hip_noise_(derive_seed(options.seed, 2), kHipNoiseNm * options.postural_noise_scale),
       coronal_noise_(derive_seed(options.seed, 3),
