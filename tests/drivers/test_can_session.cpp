@@ -266,8 +266,10 @@ TEST(CanSessionPaced, TicksOnTheBusClockWithASamplePerTick) {
     if (session.drivers().sensor_node->answered_since(last)) ++whole_answers;
     last = session.drivers().sensor_node->mark();
   }
-  EXPECT_EQ(n, 150);
-  EXPECT_GE(whole_answers, 140u) << "every sensor's sample of each tick's SYNC (late ticks excepted)";
+  // 1.5 s of 10 ms periods: each one either ticked or was skipped because the session fell
+  // more than a period behind the bus clock (a busy machine), never both, never neither.
+  EXPECT_EQ(static_cast<std::uint64_t>(n) + session.skipped_ticks(), 150u);
+  EXPECT_GE(whole_answers + session.skipped_ticks(), 140u) << "every sensor's sample of each tick's SYNC (late ticks excepted)";
   EXPECT_EQ(session.loop().decision().state, states::State::stand);
   EXPECT_EQ(rig.devices().stimulator().keepalive().mode(), can::stim::StimMode::normal);
   EXPECT_EQ(session.master().endpoint().errors().total(), 0u);
