@@ -12,3 +12,6 @@ target_link_libraries(stance_config
   PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
 # Where limits.toml and subjects/ are found when neither an env var nor a path says otherwise.
 target_compile_definitions(stance_config PRIVATE STANCE_CONFIG_DIR="${STANCE_CONFIG_DIR}")
+# Which subject and electrodes a profile describes, as a SHA-256 (config/identity_hash.hpp).
+target_sources(stance_config PRIVATE identity_hash.cpp)
+target_link_libraries(stance_config PRIVATE stance_sha256)

@@ -11,4 +11,12 @@ namespace stance::config {
 
 std::string identity_hash(const Profile& profile);
 
+// The canonical text identity_hash() hashes, one field per line, '\n'-terminated:
+//   stance-identity 1
+//   subject <subject name>
+//   muscle <name> <channel> <electrode>      (one line per muscle, in profile order)
+// <electrode> is to_string(Electrode). In names a backslash is written "\\" and a
+// line break "\n", so no name can forge another line. The leading "1" is this text's format.
+std::string identity_text(const Profile& profile);
+
 }  // namespace stance::config

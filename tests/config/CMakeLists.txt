@@ -2,3 +2,6 @@ stance_add_test(test_config
   SOURCES test_profile_errors.cpp test_limits_and_paths.cpp test_shipped_profiles.cpp
   LIBS stance_config
   LABELS unit)
+
+# config::identity_hash (issue 12 §1): the recording sidecar's and [provenance]'s subject check.
+stance_add_test(test_identity_hash SOURCES test_identity_hash.cpp LIBS stance_config LABELS unit)
