@@ -6,6 +6,7 @@ add_library(stance_app STATIC
   loop_watchdog.cpp
   motion_signals.cpp
   recorder.cpp
+  recording_file.cpp
   run_command.cpp
   scenario_checks.cpp
   scenario_command.cpp
@@ -32,6 +33,11 @@ target_link_libraries(stance_app PUBLIC stance_socketcan)
 target_link_libraries(stance_app PUBLIC stance_telemetry_publisher)
 # `stance scenario`: fault injection (simulation only) and the scenario files' TOML.
 target_link_libraries(stance_app PUBLIC stance_fault_injection PRIVATE tomlplusplus::tomlplusplus)
+
+# The sidecar of every --record (app/recording_file.hpp): the version that recorded, and the
+# SHA-256 of recordings.
+target_compile_definitions(stance_app PRIVATE STANCE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(stance_app PRIVATE stance_sha256)
 
 add_executable(stance main.cpp)
 target_link_libraries(stance PRIVATE stance_app CLI11::CLI11 stance_warnings)

@@ -129,6 +129,10 @@ int main(int argc, char** argv) {
     if (*run_cmd) {
       run.stimulation = *app::parse_stimulation_mode(stimulation);
       run.walker = !no_walker;
+      for (int i = 0; i < argc; ++i) {
+        if (i > 0) run.command_line.push_back(' ');
+        run.command_line += argv[i];
+      }
       return app::run_session(run);
     }
     if (*trial_cmd) {

@@ -20,9 +20,11 @@
 #include "app/realtime.hpp"
 #include "app/terminal.hpp"
 #include "app/recorder.hpp"
+#include "app/recording_file.hpp"
 #include "app/session_summary.hpp"
 #include "app/sim_session.hpp"
 #include "app/status_line.hpp"
+#include "config/identity_hash.hpp"
 #include "config/load.hpp"
 #include "safety/safety_config_load.hpp"
 #include "telemetry/launch.hpp"
@@ -111,6 +113,34 @@ bool seated_and_still(const states::Decision& d) {
   return d.state == states::State::sit && !d.ramp;
 }
 
+// What `stance-design identify` must know about a recording that the CSV does not say: who
+// was recorded with which electrodes, and (simulated) with which seed.
+RecordingSidecar session_sidecar(const RunOptions& opt, const config::Profile& profile) {
+  RecordingSidecar s;
+  s.stance_version = STANCE_VERSION;
+  if (opt.drivers != "can") s.seed = opt.seed;  // on hardware there is no simulated subject
+  s.command_line = opt.command_line;
+  s.subject = profile.subject.name;
+  s.identity_hash = config::identity_hash(profile);
+  s.drivers = opt.drivers;
+  return s;
+}
+
+// The CSV and, as soon as it is open, its sidecar: a session that crashes still leaves both.
+// If the sidecar cannot be written, nothing is left behind and the session does not start.
+std::unique_ptr<CsvRecorder> start_recording(const RunOptions& opt, const config::Profile& profile) {
+  auto recorder = std::make_unique<CsvRecorder>(opt.record_file, profile);
+  try {
+    write_sidecar(opt.record_file, session_sidecar(opt, profile));
+  } catch (...) {
+    recorder.reset();
+    std::error_code ignored;
+    std::filesystem::remove(opt.record_file, ignored);
+    throw;
+  }
+  return recorder;
+}
+
 }  // namespace
 
 int run_session(const RunOptions& opt) {
@@ -167,7 +197,7 @@ int run_session(const RunOptions& opt) {
   Session& session = can_drivers ? static_cast<Session&>(*can_session) : *sim_session;
 
   std::unique_ptr<CsvRecorder> recorder;
-  if (!opt.record_file.empty()) recorder = std::make_unique<CsvRecorder>(opt.record_file, profile);
+  if (!opt.record_file.empty()) recorder = start_recording(opt, profile);
   // The publisher owns its thread; the loop only offers (never blocks) and polls commands.
   const std::unique_ptr<telemetry::TelemetryPublisher> telemetry =
       telemetry::start_telemetry(telemetry_config, profile);

@@ -21,7 +21,8 @@ struct RunOptions {
   int rt_priority = 0;  // > 0: SCHED_FIFO at this priority with memory locked (app/realtime.hpp)
   bool interactive = false;
   std::string commands_file;  // timed script instead of the built-in session
-  std::string record_file;
+  std::string record_file;  // with its sidecar record_file + ".json" (app/recording_file.hpp)
+  std::string command_line;  // argv joined with spaces: what the sidecar says ran
   std::string summary_json_file;
   bool quiet = false;  // no per-second status lines
   // "sim": the simulated subject in-process; "can": CAN devices (hardware, or stance-devsim)
