@@ -17,3 +17,9 @@ target_compile_definitions(test_interactive PRIVATE STANCE_EXE="$<TARGET_FILE:st
 # `stance run --paced`'s watchdog thread beside a simulated session: real threads, also run
 # under ThreadSanitizer (ctest -L threads).
 stance_add_test(test_loop_watchdog SOURCES test_loop_watchdog.cpp LIBS stance_app LABELS threads)
+
+# A --record file and its sidecar, written by the executable and read back (issue 12 §1).
+stance_add_test(test_recording_file SOURCES test_recording_file.cpp LIBS stance_app LABELS integration)
+add_dependencies(test_recording_file stance)
+target_compile_definitions(test_recording_file PRIVATE STANCE_EXE="$<TARGET_FILE:stance>"
+                                                       STANCE_VERSION="${PROJECT_VERSION}")
