@@ -126,13 +126,15 @@ int main(int argc, char** argv) {
   }
 
   try {
+    std::string command_line;  // for the recordings' sidecars
+    for (int i = 0; i < argc; ++i) {
+      if (i > 0) command_line.push_back(' ');
+      command_line += argv[i];
+    }
     if (*run_cmd) {
       run.stimulation = *app::parse_stimulation_mode(stimulation);
       run.walker = !no_walker;
-      for (int i = 0; i < argc; ++i) {
-        if (i > 0) run.command_line.push_back(' ');
-        run.command_line += argv[i];
-      }
+      run.command_line = command_line;
       return app::run_session(run);
     }
     if (*trial_cmd) {
@@ -153,6 +155,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return app::check_config(check_file, check_limits);
     if (*scenario_cmd) {
       if (!scenario_record.empty()) scenario.record_file = scenario_record;
+      scenario.command_line = command_line;
       return app::run_scenario_command(scenario);
     }
   } catch (const config::ConfigError& e) {

@@ -103,4 +103,19 @@ void CsvRecorder::close() {
   }
 }
 
+std::unique_ptr<CsvRecorder> start_recording(const std::filesystem::path& file,
+                                             const config::Profile& profile,
+                                             const RecordingSidecar& sidecar) {
+  auto recorder = std::make_unique<CsvRecorder>(file, profile);
+  try {
+    write_sidecar(file, sidecar);
+  } catch (...) {
+    recorder.reset();
+    std::error_code ignored;
+    std::filesystem::remove(file, ignored);
+    throw;
+  }
+  return recorder;
+}
+
 }  // namespace stance::app

@@ -4,9 +4,11 @@
 // are flushed as they are written so a crash loses at most the row being written.
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "app/recording_file.hpp"
 #include "app/tick_record.hpp"
 #include "config/profile.hpp"
 
@@ -30,6 +32,13 @@ class CsvRecorder {
   std::FILE* file_ = nullptr;
   std::string line_;
 };
+
+// Opens the CSV and, as soon as it is open, writes its sidecar (recording_file.hpp): a session
+// that crashes still leaves both. If the sidecar cannot be written, the CSV is removed and the
+// error is thrown: nothing is recorded without its sidecar.
+std::unique_ptr<CsvRecorder> start_recording(const std::filesystem::path& file,
+                                             const config::Profile& profile,
+                                             const RecordingSidecar& sidecar);
 
 // One row formatted exactly as the recorder writes it (without the newline).
 std::string format_record_row(const TickRecord& r);

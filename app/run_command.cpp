@@ -126,21 +126,6 @@ RecordingSidecar session_sidecar(const RunOptions& opt, const config::Profile& p
   return s;
 }
 
-// The CSV and, as soon as it is open, its sidecar: a session that crashes still leaves both.
-// If the sidecar cannot be written, nothing is left behind and the session does not start.
-std::unique_ptr<CsvRecorder> start_recording(const RunOptions& opt, const config::Profile& profile) {
-  auto recorder = std::make_unique<CsvRecorder>(opt.record_file, profile);
-  try {
-    write_sidecar(opt.record_file, session_sidecar(opt, profile));
-  } catch (...) {
-    recorder.reset();
-    std::error_code ignored;
-    std::filesystem::remove(opt.record_file, ignored);
-    throw;
-  }
-  return recorder;
-}
-
 }  // namespace
 
 int run_session(const RunOptions& opt) {
@@ -197,7 +182,7 @@ int run_session(const RunOptions& opt) {
   Session& session = can_drivers ? static_cast<Session&>(*can_session) : *sim_session;
 
   std::unique_ptr<CsvRecorder> recorder;
-  if (!opt.record_file.empty()) recorder = start_recording(opt, profile);
+  if (!opt.record_file.empty()) recorder = start_recording(opt.record_file, profile, session_sidecar(opt, profile));
   // The publisher owns its thread; the loop only offers (never blocks) and polls commands.
   const std::unique_ptr<telemetry::TelemetryPublisher> telemetry =
       telemetry::start_telemetry(telemetry_config, profile);

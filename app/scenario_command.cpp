@@ -28,6 +28,7 @@ int run_scenario_command(const ScenarioCommandOptions& options, std::FILE* out, 
       const config::Profile profile = load_scenario_profile(scenario);
       ScenarioRunOptions run_options;
       if (options.record_file) run_options.record_file = *options.record_file;
+      run_options.command_line = options.command_line;
       const ScenarioRun run = run_scenario(scenario, profile, run_options);
       std::fputs(format_report(scenario, run, !options.quiet).c_str(), out);
       if (run.passed()) {

@@ -14,6 +14,7 @@ struct ScenarioCommandOptions {
   std::vector<std::string> files;
   bool quiet = false;  // no event list, only the PASS/FAIL lines and the verdicts
   std::optional<std::string> record_file;  // CSV of every control tick; one file only
+  std::string command_line;  // as typed, for the recording's sidecar
 };
 
 int run_scenario_command(const ScenarioCommandOptions& options, std::FILE* out = stdout,

@@ -1,5 +1,7 @@
 #include "app/scenario_runner.hpp"
 
+#include "config/identity_hash.hpp"
+
 #include <algorithm>
 #include <deque>
 #include <memory>
@@ -9,6 +11,7 @@
 
 #include "app/recorder.hpp"
 #include "app/sim_session.hpp"
+#include "config/identity_hash.hpp"
 #include "sim/fault_injection/estop_button.hpp"
 #include "sim/fault_injection/fault_injector.hpp"
 
@@ -96,7 +99,16 @@ ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profil
   }
   session.loop().attach_estop_input(&estop);
   std::unique_ptr<CsvRecorder> recorder;
-  if (options.record_file) recorder = std::make_unique<CsvRecorder>(*options.record_file, profile);
+  if (options.record_file) {
+    RecordingSidecar sidecar;
+    sidecar.stance_version = STANCE_VERSION;
+    sidecar.seed = scenario.seed;
+    sidecar.command_line = options.command_line;
+    sidecar.subject = profile.subject.name;
+    sidecar.identity_hash = config::identity_hash(profile);
+    sidecar.drivers = "sim";
+    recorder = start_recording(*options.record_file, profile, sidecar);
+  }
 
   ExpectationJudge judge(scenario, profile);
   Observer observer(session, injector);

@@ -17,6 +17,7 @@ namespace stance::app {
 
 struct ScenarioRunOptions {
   std::optional<std::filesystem::path> record_file;  // CSV of every control tick (--record)
+  std::string command_line;  // for the recording's sidecar
 };
 
 struct ScenarioRun {

@@ -176,6 +176,21 @@ TEST(RecordingFile, RunRecordWritesTheSidecarWithSeedSubjectAndIdentity) {
   EXPECT_EQ(r.sha256(), sum.substr(0, 64));
 }
 
+TEST(RecordingFile, ScenarioRecordWritesTheSidecarWithTheScenariosSeed) {
+  const fs::path dir = fresh_dir();
+  const fs::path csv = dir / "S.csv";
+  const std::string args = "scenario --quiet --record " + csv.string() + " " +
+                           STANCE_SOURCE_DIR "/config/scenarios/actuator_fault.toml";
+  const auto [code, output] = shell(std::string(STANCE_EXE) + " " + args);
+  ASSERT_EQ(code, 0) << output;
+  const Recording r = Recording::load(csv);
+  EXPECT_EQ(r.sidecar().seed, std::optional<std::uint64_t>(14));  // actuator_fault.toml: seed = 14
+  EXPECT_EQ(r.sidecar().command_line, std::string(STANCE_EXE) + " " + args);
+  EXPECT_EQ(r.sidecar().identity_hash, config::identity_hash(config::load_profile_by_name("S1")));
+  EXPECT_EQ(r.sidecar().drivers, "sim");
+  EXPECT_GT(r.rows(), 0u);
+}
+
 // A recording whose sidecar cannot be written does not start: no CSV without its sidecar.
 TEST(RecordingFile, RunRefusesToRecordWithoutItsSidecar) {
   const fs::path dir = fresh_dir();
