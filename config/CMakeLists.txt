@@ -6,7 +6,8 @@ add_library(stance_config STATIC
   load_profile.cpp
   muscles.cpp
   profile.cpp
-  toml_reader.cpp)
+  toml_reader.cpp
+  write_profile.cpp)
 target_link_libraries(stance_config
   PUBLIC stance_core stance_warnings
   PRIVATE tomlplusplus::tomlplusplus fmt::fmt)

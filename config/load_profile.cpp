@@ -264,6 +264,35 @@ void read_postures(TableReader& root, const std::vector<Vec2>& bos, std::vector<
   }
 }
 
+// The simulated subject's arm model (sim/upper_extremity.hpp); every key optional, absent keys
+// keep UpperExtremityModel's defaults so a profile without the table simulates as before.
+void read_upper_extremity(TableReader& root, UpperExtremityModel& ue) {
+  const toml::table* t = root.table("upper_extremity", Need::optional);
+  if (t == nullptr) return;
+  TableReader r(*t, "upper_extremity", root.problems(),
+                {"delay_s", "kp_n_per_m", "ki_n_per_m_s", "kd_n_s_per_m",
+                 "intrinsic_stiffness_n_per_m", "intrinsic_damping_n_s_per_m", "force_cap_bw"});
+  for (auto [key, field] : {std::pair{"delay_s", &ue.delay_s},
+                            std::pair{"kp_n_per_m", &ue.kp_n_per_m},
+                            std::pair{"ki_n_per_m_s", &ue.ki_n_per_m_s},
+                            std::pair{"kd_n_s_per_m", &ue.kd_n_s_per_m},
+                            std::pair{"intrinsic_stiffness_n_per_m", &ue.intrinsic_stiffness_n_per_m},
+                            std::pair{"intrinsic_damping_n_s_per_m", &ue.intrinsic_damping_n_s_per_m},
+                            std::pair{"force_cap_bw", &ue.force_cap_bw}}) {
+    if (auto v = r.number(key, Need::optional)) *field = *v;
+  }
+}
+
+// [provenance]: a record of where a written profile came from. Free keys, any TOML values,
+// kept as TOML text; nothing runs from it.
+void read_provenance(TableReader& root, std::optional<Provenance>& out) {
+  const toml::table* t = root.table("provenance", Need::optional);
+  if (t == nullptr) return;
+  Provenance p;
+  for (auto&& [key, value] : *t) p.entries.emplace_back(std::string(key.str()), toml_value_text(value));
+  out = std::move(p);
+}
+
 // Ramps move every channel from 0 to its baseline (and between erect and lean baselines); the
 // interlock's slew limit is a backstop above them, so a ramp that breaks it is a config error.
 void check_ramps_against_slew(TableReader& root, const Profile& p) {
@@ -300,7 +329,7 @@ Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits
   const toml::table root_table = parse_or_throw(file, problems);
   TableReader root(root_table, "", problems,
                    {"subject", "control", "gains", "pulls", "base_of_support", "posture", "muscle",
-                    "force_plates", "limits"});
+                    "force_plates", "limits", "upper_extremity", "provenance"});
   Profile p;
   p.source_file = file.string();
   p.limits = limits;
@@ -314,6 +343,8 @@ Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits
   read_base_of_support(root, p.base_of_support_mm);
   read_force_plates(root, p.plates);
   read_postures(root, p.base_of_support_mm, p.postures);
+  read_upper_extremity(root, p.upper_extremity);
+  read_provenance(root, p.provenance);
   if (const toml::array* muscles = root.array("muscle", Need::required)) {
     if (muscles->empty()) problems.add("muscle", "[]", "a profile needs at least one [[muscle]]");
     read_muscles(*muscles, p.limits, problems, p.muscles);

@@ -257,7 +257,7 @@ void read_muscles(const toml::array& muscles, const SiteLimits& limits, Problems
     TableReader r(*t, named ? "muscle[" + name_node->get() + "]" : index_path, problems,
                   {"name", "channel", "function", "plane", "direction", "p_norm_us", "p_max_us",
                    "lean_p_norm_us", "amplitude_ma", "electrode", "electrode_area_mm2",
-                   "threshold_us", "saturation_us"});
+                   "threshold_us", "saturation_us", "strength_scale"});
     Read read;
     if (auto name = r.string("name", Need::required)) {
       if (named) {
@@ -276,6 +276,7 @@ void read_muscles(const toml::array& muscles, const SiteLimits& limits, Problems
     read_pulse_widths(r, limits, read);
     read_electrode_and_charge(r, limits, read);
     read_recruitment(r, read);
+    if (auto v = r.number("strength_scale", Need::optional)) read.m.strength_scale = *v;
     all.push_back(std::move(read));
   }
   check_set(all, problems);

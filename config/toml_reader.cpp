@@ -70,6 +70,32 @@ std::string render(const toml::node& node) {
 }
 
 namespace {
+// toml++ writes a sub-table as a [header] section; a value text must stay on its key's line.
+void make_inline(toml::node& node) {
+  if (auto* t = node.as_table()) {
+    t->is_inline(true);
+    for (auto&& [k, v] : *t) make_inline(v);
+  } else if (auto* a = node.as_array()) {
+    for (auto& v : *a) make_inline(v);
+  }
+}
+}  // namespace
+
+std::string toml_value_text(const toml::node& node) {
+  toml::table wrapper;
+  wrapper.insert("v", node);
+  make_inline(*wrapper.get("v"));
+  std::ostringstream os;
+  // No literal or multi-line strings: one line, basic strings with escapes, valid anywhere.
+  os << toml::toml_formatter{wrapper, toml::format_flags::none};
+  std::string text = os.str();
+  constexpr std::string_view prefix = "v = ";
+  if (text.compare(0, prefix.size(), prefix) == 0) text.erase(0, prefix.size());
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+namespace {
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::string: return "a string";

@@ -39,6 +39,9 @@ std::string render(const toml::node& node);
 // A number rendered shortest-round-trip, so cross-field problems quote what was written.
 std::string render(double value);
 std::string render(int value);
+// A TOML value as it must be written after `key = ` to parse back to the same value (strings
+// quoted and escaped, tables inline): what Provenance stores and write_profile writes.
+std::string toml_value_text(const toml::node& node);
 
 enum class Need { required, optional };
 
