@@ -4,6 +4,7 @@ add_library(stance_config STATIC
   limits.cpp
   load.cpp
   load_profile.cpp
+  model_bounds.cpp
   muscles.cpp
   profile.cpp
   toml_reader.cpp

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "config/load.hpp"
+#include "config/model_bounds.hpp"
 #include "core/units.hpp"
 
 namespace stance::config {
@@ -31,6 +32,29 @@ std::string limits_section(const SiteLimits& l) {
     const auto type = static_cast<Electrode>(e);
     out += fmt::format("  {:<13} amplitude <= {:g} mA, charge <= {:g} uC per phase\n",
                        to_string(type), l.of(type).amplitude_max_ma, l.of(type).charge_max_uc);
+  }
+  return out;
+}
+// The simulated subject's model parameters: what a fitted or tuned profile changed.
+std::string model_section(const Profile& p) {
+  const UpperExtremityModel defaults;
+  std::string out = fmt::format("Upper extremity model (simulated subject; {}):\n",
+                                p.upper_extremity == defaults ? "defaults" : "from [upper_extremity]");
+  for (const UpperExtremityKey& k : upper_extremity_keys()) {
+    const double v = p.upper_extremity.*k.value;
+    if (v == defaults.*k.value) out += fmt::format("  {:<28} {:>8g} {}\n", k.name, v, k.unit);
+    else out += fmt::format("  {:<28} {:>8g} {:<14} (default {:g})\n", k.name, v, k.unit, defaults.*k.value);
+  }
+  std::string scaled;
+  for (const Muscle& m : p.muscles) {
+    if (m.strength_scale != 1.0) scaled += fmt::format(" {} {:g}", m.name, m.strength_scale);
+  }
+  out += scaled.empty() ? "Strength scales: all 1 (seed 000 Table I strengths)\n"
+                        : "Strength scales (x seed 000 Table I, others 1):" + scaled + "\n";
+  if (p.provenance) {
+    out += fmt::format("Provenance ({} entries; a record, nothing runs from it):\n",
+                       p.provenance->entries.size());
+    for (const auto& [key, value] : p.provenance->entries) out += fmt::format("  {} = {}\n", key, value);
   }
   return out;
 }
@@ -77,7 +101,7 @@ std::string describe(const Profile& p) {
         to_string(m.electrode), charge_per_phase_uc(m.amplitude_ma, m.p_max_us), m.threshold_us,
         m.saturation_us);
   }
-  return out + limits_section(p.limits);
+  return out + model_section(p) + limits_section(p.limits);
 }
 
 }  // namespace stance::config

@@ -11,6 +11,8 @@
 
 namespace stance::config {
 
+struct ModelBounds;  // config/model_bounds.hpp
+
 struct ConfigProblem {
   std::string file;
   std::string key;    // dotted path, e.g. "muscle[3].p_max_us"
@@ -41,6 +43,11 @@ std::filesystem::path resolve_limits_path(const std::filesystem::path& profile_p
                                           const std::filesystem::path& limits_path = {});
 
 SiteLimits load_limits(const std::filesystem::path& file);  // throws ConfigError
+// The model keys ([upper_extremity], strength_scale) are checked against `bounds`
+// (config/model_bounds.hpp); the two-argument form loads them from
+// resolve_model_bounds_path(file), and a missing or malformed bounds file is a ConfigError.
+Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits,
+                     const ModelBounds& bounds);
 Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits);
 
 // Resolve + load both; the usual entry point for the executables.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "config/load.hpp"
+#include "config/model_bounds.hpp"
 #include "config/muscles.hpp"
 #include "config/toml_reader.hpp"
 #include "core/units.hpp"
@@ -266,20 +267,18 @@ void read_postures(TableReader& root, const std::vector<Vec2>& bos, std::vector<
 
 // The simulated subject's arm model (sim/upper_extremity.hpp); every key optional, absent keys
 // keep UpperExtremityModel's defaults so a profile without the table simulates as before.
-void read_upper_extremity(TableReader& root, UpperExtremityModel& ue) {
+void read_upper_extremity(TableReader& root, const ModelBounds& bounds, UpperExtremityModel& ue) {
   const toml::table* t = root.table("upper_extremity", Need::optional);
   if (t == nullptr) return;
   TableReader r(*t, "upper_extremity", root.problems(),
                 {"delay_s", "kp_n_per_m", "ki_n_per_m_s", "kd_n_s_per_m",
                  "intrinsic_stiffness_n_per_m", "intrinsic_damping_n_s_per_m", "force_cap_bw"});
-  for (auto [key, field] : {std::pair{"delay_s", &ue.delay_s},
-                            std::pair{"kp_n_per_m", &ue.kp_n_per_m},
-                            std::pair{"ki_n_per_m_s", &ue.ki_n_per_m_s},
-                            std::pair{"kd_n_s_per_m", &ue.kd_n_s_per_m},
-                            std::pair{"intrinsic_stiffness_n_per_m", &ue.intrinsic_stiffness_n_per_m},
-                            std::pair{"intrinsic_damping_n_s_per_m", &ue.intrinsic_damping_n_s_per_m},
-                            std::pair{"force_cap_bw", &ue.force_cap_bw}}) {
-    if (auto v = r.number(key, Need::optional)) *field = *v;
+  for (const UpperExtremityKey& k : upper_extremity_keys()) {
+    const auto v = r.number(k.name, Need::optional);
+    if (!v) continue;
+    const ModelBound& b = bounds.*k.bound;
+    if (b.contains(*v)) ue.*k.value = *v;
+    else r.problem(k.name, render(*v), bounds.rule(b, k.unit));
   }
 }
 
@@ -324,6 +323,11 @@ void check_ramps_against_slew(TableReader& root, const Profile& p) {
 }  // namespace detail
 
 Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits) {
+  return load_profile(file, limits, load_model_bounds(resolve_model_bounds_path(file)));
+}
+
+Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits,
+                     const ModelBounds& bounds) {
   using namespace detail;
   Problems problems(file.string());
   const toml::table root_table = parse_or_throw(file, problems);
@@ -343,11 +347,11 @@ Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits
   read_base_of_support(root, p.base_of_support_mm);
   read_force_plates(root, p.plates);
   read_postures(root, p.base_of_support_mm, p.postures);
-  read_upper_extremity(root, p.upper_extremity);
+  read_upper_extremity(root, bounds, p.upper_extremity);
   read_provenance(root, p.provenance);
   if (const toml::array* muscles = root.array("muscle", Need::required)) {
     if (muscles->empty()) problems.add("muscle", "[]", "a profile needs at least one [[muscle]]");
-    read_muscles(*muscles, p.limits, problems, p.muscles);
+    read_muscles(*muscles, p.limits, bounds, problems, p.muscles);
   }
   check_ramps_against_slew(root, p);
   problems.throw_if_any();

@@ -35,10 +35,12 @@ std::string muscle_path(const Muscle& m, std::size_t index) {
 
 namespace {
 
-// <r|l>_<abbrev>[_<n>], abbreviations of seed 001 Table 2 (design.md: va = vasti).
+// Abbreviations of seed 001 Table 2 (design.md: va = vasti).
+const std::string kAbbreviations = "gs|ta|va|vl|am|gx|sm|le|te|rf|gm|ab|ip|tf|sa|ql";
+
+// <r|l>_<abbrev>[_<n>]
 const std::regex& name_pattern() {
-  static const std::regex re(
-      "^([rl])_(gs|ta|va|vl|am|gx|sm|le|te|rf|gm|ab|ip|tf|sa|ql)(_([1-9][0-9]?))?$");
+  static const std::regex re("^([rl])_(" + kAbbreviations + ")(_([1-9][0-9]?))?$");
   return re;
 }
 
@@ -239,10 +241,24 @@ void check_set(const std::vector<Read>& all, Problems& problems) {
   }
 }
 
+// strength_scale: a model parameter of the simulated subject (config/model_bounds.toml).
+void read_strength_scale(TableReader& r, const ModelBounds& bounds, Read& out) {
+  const auto v = r.number("strength_scale", Need::optional);
+  if (!v) return;
+  const ModelBound& b = bounds.strength_bound(out.m.name);
+  if (b.contains(*v)) out.m.strength_scale = *v;
+  else r.problem("strength_scale", render(*v), bounds.rule(b, "x seed 000 Table I"));
+}
+
 }  // namespace
 
-void read_muscles(const toml::array& muscles, const SiteLimits& limits, Problems& problems,
-                  std::vector<Muscle>& out) {
+bool is_muscle_abbreviation(std::string_view abbrev) {
+  static const std::regex re("^(" + kAbbreviations + ")$");
+  return std::regex_match(abbrev.begin(), abbrev.end(), re);
+}
+
+void read_muscles(const toml::array& muscles, const SiteLimits& limits, const ModelBounds& bounds,
+                  Problems& problems, std::vector<Muscle>& out) {
   std::vector<Read> all;
   for (std::size_t i = 0; i < muscles.size(); ++i) {
     const std::string index_path = "muscle[" + std::to_string(i) + "]";
@@ -276,7 +292,7 @@ void read_muscles(const toml::array& muscles, const SiteLimits& limits, Problems
     read_pulse_widths(r, limits, read);
     read_electrode_and_charge(r, limits, read);
     read_recruitment(r, read);
-    if (auto v = r.number("strength_scale", Need::optional)) read.m.strength_scale = *v;
+    read_strength_scale(r, bounds, read);
     all.push_back(std::move(read));
   }
   check_set(all, problems);

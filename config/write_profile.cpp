@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "config/load.hpp"
+#include "config/model_bounds.hpp"
 #include "config/toml_reader.hpp"
 
 namespace stance::config {
@@ -177,10 +178,13 @@ Profile write_profile(const Profile& base, const ProfileOverrides& overrides,
        << " (its comments explain the values; toml++ does not keep comments).\n\n"
        << root << "\n";
 
+  // Checked against the limits and model bounds the base was loaded with (its site file, its
+  // config tree), not whatever sits beside `out`.
   const SiteLimits limits = load_limits(base.limits.source_file);
+  const ModelBounds bounds = load_model_bounds(resolve_model_bounds_path(base.source_file));
   const fs::path tmp = write_temporary_beside(out, text.str());
   try {
-    Profile written = load_profile(tmp, limits);
+    Profile written = load_profile(tmp, limits, bounds);
     fs::rename(tmp, out);
     written.source_file = out.string();
     return written;

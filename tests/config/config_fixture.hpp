@@ -3,8 +3,10 @@
 // valid profile to break one key at a time, and a matcher for "the error names this key".
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <unistd.h>
 
@@ -139,6 +141,35 @@ class TempConfig {
 
  private:
   fs::path root_;
+};
+
+// The shipped config/model_bounds.toml, for test config trees that must carry their own.
+inline std::string shipped_model_bounds() {
+  std::ifstream in(fs::path(STANCE_SOURCE_DIR) / "config" / "model_bounds.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_FALSE(text.empty()) << "test bug: cannot read the shipped model_bounds.toml";
+  return text;
+}
+
+// Points STANCE_CONFIG_DIR at `dir` for one scope, restoring it even when the test throws.
+class ScopedConfigDir {
+ public:
+  explicit ScopedConfigDir(const fs::path& dir) {
+    const char* before = std::getenv("STANCE_CONFIG_DIR");
+    had_ = before != nullptr;
+    if (had_) saved_ = before;
+    ::setenv("STANCE_CONFIG_DIR", dir.c_str(), 1);
+  }
+  ~ScopedConfigDir() {
+    if (had_) ::setenv("STANCE_CONFIG_DIR", saved_.c_str(), 1);
+    else ::unsetenv("STANCE_CONFIG_DIR");
+  }
+  ScopedConfigDir(const ScopedConfigDir&) = delete;
+  ScopedConfigDir& operator=(const ScopedConfigDir&) = delete;
+
+ private:
+  bool had_ = false;
+  std::string saved_;
 };
 
 // Loads `profile_text` against kTestLimits and returns the ConfigError's problems (failing the

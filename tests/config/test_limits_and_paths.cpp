@@ -139,16 +139,13 @@ TEST(ProfileLookup, EnvironmentVariableMovesTheConfigDirectory) {
   TempConfig dir;
   dir.write("limits.toml", replaced(kTestLimits, "standing_time_limit_s = 1800.0", "standing_time_limit_s = 600.0"));
   dir.write("subjects/T1.toml", kValidProfile);
-  const char* before = std::getenv("STANCE_CONFIG_DIR");
-  const std::string saved = before != nullptr ? before : "";
-  ::setenv("STANCE_CONFIG_DIR", dir.root().c_str(), 1);
+  dir.write("model_bounds.toml", shipped_model_bounds());
+  const ScopedConfigDir env(dir.root());
   EXPECT_EQ(default_config_dir(), dir.root());
   const Profile p = load_profile_by_name("T1");
   EXPECT_EQ(p.subject.name, "T1");
   EXPECT_DOUBLE_EQ(p.limits.standing_time_limit_s, 600.0);
   EXPECT_THROW(resolve_profile_path("S1"), ConfigError);  // not in this config directory
-  if (before != nullptr) ::setenv("STANCE_CONFIG_DIR", saved.c_str(), 1);
-  else ::unsetenv("STANCE_CONFIG_DIR");
 }
 
 TEST(ProfileDefaults, OptionalKeysTakeDocumentedDefaults) {
