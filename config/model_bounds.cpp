@@ -45,6 +45,7 @@ UpperExtremityModel ModelBounds::stiffest_upper_extremity() const {
   UpperExtremityModel m;
   for (const UpperExtremityKey& k : upper_extremity_keys()) m.*k.value = (this->*k.bound).max;
   m.delay_s = delay_s.min;  // the quickest arms are the stiffest through the delay
+  m.force_cap_bw = UpperExtremityModel{}.force_cap_bw;  // strength, not stiffness: see header
   return m;
 }
 
@@ -52,6 +53,7 @@ UpperExtremityModel ModelBounds::most_compliant_upper_extremity() const {
   UpperExtremityModel m;
   for (const UpperExtremityKey& k : upper_extremity_keys()) m.*k.value = (this->*k.bound).min;
   m.delay_s = delay_s.max;
+  m.force_cap_bw = UpperExtremityModel{}.force_cap_bw;
   return m;
 }
 

@@ -35,8 +35,10 @@ struct ModelBounds {
 
   // The bound on `muscle_name`'s strength_scale (e.g. "r_gm_2" -> by_muscle "gm" if given).
   const ModelBound& strength_bound(std::string_view muscle_name) const;
-  // The arm models at the corners of the bounds: every gain, impedance and the force cap at
-  // its maximum and the delay at its minimum; and the reverse.
+  // The arm models at the corners of the bounds: every gain and impedance at its maximum and
+  // the delay at its minimum; and the reverse. force_cap_bw stays at its default in both: it
+  // is how much force the arms can give (strength), not how stiffly they respond, and at its
+  // 3 % BW floor the simulated S1 cannot stand at baseline whatever the arms' impedance.
   UpperExtremityModel stiffest_upper_extremity() const;
   UpperExtremityModel most_compliant_upper_extremity() const;
   // "must be in [min, max] <unit> (<source_file>: <source>)"

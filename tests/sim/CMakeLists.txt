@@ -4,6 +4,7 @@ stance_add_test(test_sim
     test_control_authority.cpp
     test_determinism.cpp
     test_equilibrium.cpp
+    test_model_parameters.cpp
     test_models.cpp
     test_perturbation.cpp
     test_sim_drivers.cpp
