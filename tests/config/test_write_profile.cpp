@@ -119,6 +119,62 @@ TEST_F(WriteProfile, UnknownMuscleLeavesTheTargetUntouched) {
   EXPECT_EQ(files_in(out_.parent_path()), (std::vector<std::string>{"T1.toml", "T1_fitted.toml"}));
 }
 
+TEST_F(WriteProfile, OutOfBoundsOverrideLeavesTheTargetUntouched) {
+  std::ofstream(out_) << "previous contents\n";
+  ProfileOverrides o = some_overrides();
+  o.upper_extremity->delay_s = 0.5;  // model_bounds.toml: [0.05, 0.25] s
+  o.strength_scales = {{"r_gs", 5.0}};
+  try {
+    write_profile(base_, o, some_provenance(), out_);
+    FAIL() << "out-of-bounds overrides were written";
+  } catch (const ConfigError& e) {
+    // Named as the file it would have been, not the temporary file that no longer exists.
+    EXPECT_TRUE(HasProblem(e.problems(), "upper_extremity.delay_s", "0.5", "must be in [0.05, 0.25] s"));
+    EXPECT_TRUE(HasProblem(e.problems(), "muscle[r_gs].strength_scale", "5", "must be in [0.1, 2.7]"));
+    for (const ConfigProblem& p : e.problems()) {
+      EXPECT_EQ(p.file.rfind(out_.string(), 0), 0u) << p.message();
+      EXPECT_EQ(p.file.find(".tmp."), std::string::npos) << p.message();
+    }
+  }
+  EXPECT_EQ(read_text(out_), "previous contents\n");
+  EXPECT_EQ(files_in(out_.parent_path()), (std::vector<std::string>{"T1.toml", "T1_fitted.toml"}));
+}
+
+TEST_F(WriteProfile, OverwritesAPreviousResult) {
+  std::ofstream(out_) << "previous contents\n";
+  write_profile(base_, some_overrides(), some_provenance(), out_);
+  EXPECT_EQ(load_profile_by_name(out_.string()).upper_extremity, *some_overrides().upper_extremity);
+  EXPECT_EQ(files_in(out_.parent_path()), (std::vector<std::string>{"T1.toml", "T1_fitted.toml"}));
+}
+
+TEST_F(WriteProfile, ShippedS1RoundTrips) {
+  // The shipped profile's comments, inline tables and [[muscle]] array survive as data.
+  const fs::path s1 = dir_->write("subjects/S1.toml", read_text(fs::path(STANCE_SOURCE_DIR) / "config" /
+                                                                   "subjects" / "S1.toml"));
+  dir_->write("limits.toml", read_text(fs::path(STANCE_SOURCE_DIR) / "config" / "limits.toml"));
+  const Profile base = load_profile_by_name(s1.string());
+  ProfileOverrides o;
+  o.strength_scales = {{"r_gs", 0.9}, {"l_gm", 1.1}};
+  const Profile w = write_profile(base, o, some_provenance(), dir_->root() / "subjects" / "S1_fit.toml");
+  ASSERT_EQ(w.muscles.size(), base.muscles.size());
+  for (std::size_t i = 0; i < w.muscles.size(); ++i) {
+    const Muscle& a = base.muscles[i];
+    const Muscle& b = w.muscles[i];
+    EXPECT_EQ(b.name, a.name);
+    EXPECT_EQ(b.channel, a.channel);
+    EXPECT_EQ(b.p_norm_us, a.p_norm_us);
+    EXPECT_EQ(b.lean_p_norm_us, a.lean_p_norm_us);
+    EXPECT_EQ(b.threshold_us, a.threshold_us);
+    EXPECT_EQ(b.strength_scale, a.name == "r_gs" ? 0.9 : a.name == "l_gm" ? 1.1 : 1.0) << a.name;
+  }
+  EXPECT_EQ(w.gains_ap.kp, base.gains_ap.kp);
+  EXPECT_EQ(w.gains_ml.ki, base.gains_ml.ki);
+  EXPECT_EQ(w.upper_extremity, base.upper_extremity);
+  EXPECT_EQ(w.postures.size(), base.postures.size());
+  EXPECT_EQ(w.base_of_support_mm.size(), base.base_of_support_mm.size());
+  EXPECT_EQ(w.subject.injury_level, base.subject.injury_level);
+}
+
 TEST_F(WriteProfile, InvalidProvenanceValueIsRefused) {
   for (const char* bad : {"not quoted", "1\nextra = 2", ""}) {
     try {
