@@ -1,5 +1,6 @@
 #include "config/toml_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -70,29 +71,58 @@ std::string render(const toml::node& node) {
 }
 
 namespace {
-// toml++ writes a sub-table as a [header] section; a value text must stay on its key's line.
-void make_inline(toml::node& node) {
-  if (auto* t = node.as_table()) {
-    t->is_inline(true);
-    for (auto&& [k, v] : *t) make_inline(v);
-  } else if (auto* a = node.as_array()) {
-    for (auto& v : *a) make_inline(v);
-  }
-}
-}  // namespace
-
-std::string toml_value_text(const toml::node& node) {
+// Strings, integers, booleans, dates and times as toml++ writes them (format_flags::none: basic
+// strings with escapes, on one line).
+std::string scalar_text(const toml::node& node) {
   toml::table wrapper;
   wrapper.insert("v", node);
-  make_inline(*wrapper.get("v"));
   std::ostringstream os;
-  // No literal or multi-line strings: one line, basic strings with escapes, valid anywhere.
   os << toml::toml_formatter{wrapper, toml::format_flags::none};
   std::string text = os.str();
   constexpr std::string_view prefix = "v = ";
   if (text.compare(0, prefix.size(), prefix) == 0) text.erase(0, prefix.size());
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   return text;
+}
+}  // namespace
+
+std::string toml_key_text(std::string_view key) {
+  const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
+  return bare ? std::string(key) : scalar_text(toml::value<std::string>(std::string(key)));
+}
+
+std::string toml_value_text(const toml::node& node) {
+  if (const auto* f = node.as_floating_point()) {
+    // Shortest round-trip digits (toml++ writes 17 significant ones: 0.1 as
+    // 0.10000000000000001), and a float stays a float: "1" would read back as an integer.
+    std::string text = render(f->get());
+    if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+    return text;
+  }
+  if (const auto* a = node.as_array()) {
+    if (a->empty()) return "[]";
+    std::string out = "[ ";
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      if (k > 0) out += ", ";
+      out += toml_value_text(*a->get(k));
+    }
+    return out + " ]";
+  }
+  if (const auto* t = node.as_table()) {
+    if (t->empty()) return "{}";
+    std::string out = "{ ";
+    bool first = true;
+    for (auto&& [key, value] : *t) {
+      if (!first) out += ", ";
+      first = false;
+      out.append(toml_key_text(key.str())).append(" = ").append(toml_value_text(value));
+    }
+    return out + " }";
+  }
+  return scalar_text(node);
 }
 
 namespace {

@@ -41,7 +41,10 @@ std::string render(double value);
 std::string render(int value);
 // A TOML value as it must be written after `key = ` to parse back to the same value (strings
 // quoted and escaped, tables inline): what Provenance stores and write_profile writes.
+// Floats in shortest round-trip digits, arrays as "[ a, b ]", tables inline as "{ k = v }".
 std::string toml_value_text(const toml::node& node);
+// A key as written in TOML: bare when it can be, else a quoted string.
+std::string toml_key_text(std::string_view key);
 
 enum class Need { required, optional };
 

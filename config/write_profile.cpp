@@ -102,6 +102,81 @@ toml::table provenance_table(const Provenance& provenance, detail::Problems& pro
   return out;
 }
 
+// A profile document as TOML. Not toml++'s formatter: that writes floats in 17 significant
+// digits (kp = 15.0e-3 would come out as 0.014999999999999999) and the sections in key order;
+// here floats are shortest round-trip and the sections follow the profile format's order.
+bool is_array_of_tables(const toml::node& n) {
+  const auto* a = n.as_array();
+  return a != nullptr && !a->empty() && a->is_array_of_tables();
+}
+bool is_section(const toml::node& n) {
+  const auto* t = n.as_table();
+  return (t != nullptr && !t->is_inline()) || is_array_of_tables(n);
+}
+
+void write_section(std::string& out, const toml::table& t, const std::string& path) {
+  bool has_values = false;
+  for (auto&& [key, value] : t) has_values = has_values || !is_section(value);
+  // A table holding only sub-tables ([gains] above [gains.ap]) needs no header of its own.
+  if (!path.empty() && (has_values || t.empty())) out.append("\n[").append(path).append("]\n");
+  // "name" first, so a [[muscle]] or [[posture]] reads as the entry it is.
+  if (const toml::node* name = t.get("name"); name != nullptr && !is_section(*name)) {
+    out.append("name = ").append(detail::toml_value_text(*name)).append("\n");
+  }
+  for (auto&& [key, value] : t) {
+    if (is_section(value) || key.str() == "name") continue;
+    out.append(detail::toml_key_text(key.str())).append(" = ").append(detail::toml_value_text(value));
+    out.append("\n");
+  }
+  for (auto&& [key, value] : t) {
+    const std::string sub = path.empty() ? detail::toml_key_text(key.str())
+                                         : path + "." + detail::toml_key_text(key.str());
+    if (const auto* table = value.as_table(); table != nullptr && !table->is_inline()) {
+      write_section(out, *table, sub);
+    } else if (is_array_of_tables(value)) {
+      for (const toml::node& element : *value.as_array()) {
+        out.append("\n[[").append(sub).append("]]\n");
+        toml::table body = *element.as_table();
+        // Sub-tables of an element are written after its values, as [sub.key] headers.
+        std::string nested;
+        write_section(nested, body, sub);
+        // write_section wrote a [sub] header for the element's values; [[sub]] replaces it.
+        const std::string header = "\n[" + sub + "]\n";
+        if (nested.compare(0, header.size(), header) == 0) nested.erase(0, header.size());
+        out += nested;
+      }
+    }
+  }
+}
+
+std::string document_text(const toml::table& root) {
+  // The order of config/README.md's format table; anything else after it.
+  static const char* const order[] = {"subject",         "control",      "gains",  "pulls",
+                                      "base_of_support", "force_plates", "posture", "muscle",
+                                      "upper_extremity", "limits",       "provenance"};
+  std::string out;
+  // Root values (an inline `subject = { ... }`) must come before the first [header].
+  for (auto&& [key, value] : root) {
+    if (is_section(value)) continue;
+    out.append(detail::toml_key_text(key.str())).append(" = ").append(detail::toml_value_text(value));
+    out.append("\n");
+  }
+  toml::table rest;
+  for (auto&& [key, value] : root) {
+    if (is_section(value)) rest.insert(key, value);
+  }
+  for (const char* key : order) {
+    const toml::node* value = rest.get(key);
+    if (value == nullptr) continue;
+    toml::table one;
+    one.insert(key, *value);
+    write_section(out, one, "");
+    rest.erase(key);
+  }
+  write_section(out, rest, "");
+  return out;
+}
+
 std::string errno_text() { return std::strerror(errno); }
 
 // Writes `text` to a new unique file beside `out`, flushed to disk; returns its path.
@@ -175,8 +250,8 @@ Profile write_profile(const Profile& base, const ProfileOverrides& overrides,
   // toml++ keeps no comments (and sorts keys), so the base file stays the place that explains
   // each value; say so where a reader of this file looks first.
   text << "# Written by stance-design from " << base.source_file
-       << " (its comments explain the values; toml++ does not keep comments).\n\n"
-       << root << "\n";
+       << " (its comments explain the values; toml++ does not keep comments).\n"
+       << document_text(root);
 
   // Checked against the limits and model bounds the base was loaded with (its site file, its
   // config tree), not whatever sits beside `out`.

@@ -173,6 +173,14 @@ TEST_F(WriteProfile, ShippedS1RoundTrips) {
   EXPECT_EQ(w.postures.size(), base.postures.size());
   EXPECT_EQ(w.base_of_support_mm.size(), base.base_of_support_mm.size());
   EXPECT_EQ(w.subject.injury_level, base.subject.injury_level);
+  // Floats as a person writes them (15.0e-3 is 0.015, not 0.014999999999999999), sections in
+  // the format's order, each entry's name first.
+  const std::string text = read_text(dir_->root() / "subjects" / "S1_fit.toml");
+  EXPECT_NE(text.find("\n[gains.ap]\nkd = 0.0012\nki = 0.0012\nkp = 0.015\nn = 8\n"), std::string::npos) << text;
+  EXPECT_LT(text.find("[subject]"), text.find("[control]"));
+  EXPECT_LT(text.find("[[posture]]"), text.find("[[muscle]]"));
+  EXPECT_LT(text.find("[[muscle]]"), text.find("[provenance]"));
+  EXPECT_NE(text.find("[[muscle]]\nname = \"r_ta\"\n"), std::string::npos) << text;
 }
 
 TEST_F(WriteProfile, InvalidProvenanceValueIsRefused) {
