@@ -4,9 +4,11 @@ add_library(stance_config STATIC
   limits.cpp
   load.cpp
   load_profile.cpp
+  model_bounds.cpp
   muscles.cpp
   profile.cpp
-  toml_reader.cpp)
+  toml_reader.cpp
+  write_profile.cpp)
 target_link_libraries(stance_config
   PUBLIC stance_core stance_warnings
   PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
