@@ -4,6 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <memory>
+#include <vector>
 
 #include "app/command_script.hpp"
 #include "app/sim_session.hpp"
@@ -86,22 +88,52 @@ void BM_Session60s(benchmark::State& state) {
 }
 BENCHMARK(BM_Session60s)->Unit(benchmark::kMillisecond);
 
+// Makes the simulated session of one trial, as `stance trial` does.
+std::unique_ptr<app::Session> trial_session(protocol::Condition c, std::uint64_t seed) {
+  sim::SimOptions so;
+  so.seed = seed;
+  app::LoopOptions lo;
+  lo.stimulation = c == protocol::Condition::feedback ? app::StimulationMode::feedback
+                                                      : app::StimulationMode::baseline;
+  return std::make_unique<app::SimSession>(s1(), so, lo);
+}
+
+void report_simulated(benchmark::State& state, double simulated_s) {
+  state.counters["simulated_s"] = simulated_s;
+  state.counters["realtime_factor"] = benchmark::Counter(
+      simulated_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // The whole protocol of seed 001 (4 postures x 2 conditions x 3 trials x 12 pulls).
 void BM_WholeTrial(benchmark::State& state) {
+  double simulated_s = 0.0;
   for (auto _ : state) {
     const protocol::ProtocolPlan plan = protocol::make_plan(s1().pulls, 1);
-    const app::SessionFactory factory = [](protocol::Condition c, std::uint64_t seed) {
-      sim::SimOptions so;
-      so.seed = seed;
-      app::LoopOptions lo;
-      lo.stimulation = c == protocol::Condition::feedback ? app::StimulationMode::feedback
-                                                          : app::StimulationMode::baseline;
-      return std::make_unique<app::SimSession>(s1(), so, lo);
-    };
-    benchmark::DoNotOptimize(app::run_protocol(s1(), plan, factory));
+    const app::ProtocolResult r = app::run_protocol(s1(), plan, trial_session);
+    simulated_s = r.simulated_s;
+    benchmark::DoNotOptimize(r);
   }
+  report_simulated(state, simulated_s);
 }
 BENCHMARK(BM_WholeTrial)->Unit(benchmark::kSecond)->Iterations(1);
+
+// One evaluation of a tuning problem's evaluation set (issue 12 §5): the feedback half of
+// seed 001's protocol, 4 postures x 3 trials x 12 pulls under CoP feedback (about 865
+// simulated s). The target is at most 2 s on one core.
+void BM_FeedbackHalfProtocolS1(benchmark::State& state) {
+  protocol::ProtocolPlan plan = protocol::make_plan(s1().pulls, 1);
+  std::erase_if(plan.trials, [](const protocol::PlannedTrial& t) {
+    return t.condition != protocol::Condition::feedback;
+  });
+  double simulated_s = 0.0;
+  for (auto _ : state) {
+    const app::ProtocolResult r = app::run_protocol(s1(), plan, trial_session);
+    simulated_s = r.simulated_s;
+    benchmark::DoNotOptimize(r);
+  }
+  report_simulated(state, simulated_s);
+}
+BENCHMARK(BM_FeedbackHalfProtocolS1)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

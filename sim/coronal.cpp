@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -70,12 +72,23 @@ CoronalModel::CoronalModel(const Anthropometry& a, double y_left_ankle, double y
   // Upright: pelvis level, hips symmetric about the midpoint of the ankles.
   const double mid = 0.5 * (y_l_ + y_r_);
   tilt_l0_ = std::asin((mid + 0.5 * hip_separation_ - y_l_) / leg_length_);
-  const CoronalPose upright = pose(0.0);
-  tilt_r0_ = upright.tilt_r;
-  pelvis0_ = upright.pelvis;
+  upright_ = solve_pose(0.0);
+  tilt_r0_ = upright_.tilt_r;
+  pelvis0_ = upright_.pelvis;
 }
 
+namespace {
+// Bit-pattern equality: the memo must not merge -0.0 with 0.0 (nor treat NaN as unequal).
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+}  // namespace
+
 CoronalPose CoronalModel::pose(double sway) const {
+  if (linkage_cache_.valid && same_bits(sway, linkage_cache_.sway)) return linkage_cache_.d.p;
+  if (same_bits(sway, 0.0)) return upright_;
+  return solve_pose(sway);
+}
+
+CoronalPose CoronalModel::solve_pose(double sway) const {
   CoronalPose p;
   p.tilt_l = tilt_l0_ + sway;
   const PlaneVec ankle_l{y_l_, ankle_z_};
@@ -109,20 +122,25 @@ CoronalPose CoronalModel::pose(double sway) const {
   return p;
 }
 
-CoronalModel::Derivs CoronalModel::derivatives(double sway) const {
-  const Flat lo = flatten(pose(sway - kStep));
-  const Flat mid = flatten(pose(sway));
-  const Flat hi = flatten(pose(sway + kStep));
+const CoronalModel::Derivs& CoronalModel::derivatives(double sway) const {
+  LinkageCache& c = linkage_cache_;
+  if (c.valid && same_bits(sway, c.sway)) return c.d;
+  const Flat lo = flatten(solve_pose(sway - kStep));
+  const Flat mid = flatten(same_bits(sway, 0.0) ? upright_ : solve_pose(sway));
+  const Flat hi = flatten(solve_pose(sway + kStep));
   Flat d1{}, d2{};
   for (std::size_t i = 0; i < kFields; ++i) {
     d1[i] = (hi[i] - lo[i]) / (2.0 * kStep);
     d2[i] = (hi[i] - 2.0 * mid[i] + lo[i]) / (kStep * kStep);
   }
-  return {unflatten(mid), unflatten(d1), unflatten(d2)};
+  c.d = {unflatten(mid), unflatten(d1), unflatten(d2)};
+  c.sway = sway;
+  c.valid = true;
+  return c.d;
 }
 
 CoronalResult CoronalModel::evaluate(const CoronalState& s, const CoronalLoads& loads) const {
-  const Derivs d = derivatives(s.sway);
+  const Derivs& d = derivatives(s.sway);
   const CoronalPose& p = d.p;
   const double rate = s.sway_rate;
 
@@ -178,7 +196,7 @@ CoronalResult CoronalModel::evaluate(const CoronalState& s, const CoronalLoads& 
 }
 
 HipAbduction CoronalModel::hip_abduction(const CoronalState& s) const {
-  const Derivs d = derivatives(s.sway);
+  const Derivs& d = derivatives(s.sway);
   HipAbduction h;
   h.left = -((d.p.pelvis - pelvis0_) + (d.p.tilt_l - tilt_l0_));
   h.right = (d.p.pelvis - pelvis0_) + (d.p.tilt_r - tilt_r0_);
@@ -194,7 +212,7 @@ PlaneVec CoronalModel::moving_com(const CoronalState& s) const {
 }
 
 PlaneVec CoronalModel::com_jacobian(double sway) const {
-  const Derivs d = derivatives(sway);
+  const Derivs& d = derivatives(sway);
   return (1.0 / moving_mass()) *
          (leg_mass_ * d.d1.leg_com_l + leg_mass_ * d.d1.leg_com_r + hat_mass_ * d.d1.hat_com);
 }

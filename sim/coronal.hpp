@@ -68,12 +68,28 @@ class CoronalModel {
   struct Derivs {
     CoronalPose p, d1, d2;  // pose and its first and second derivatives in sway
   };
-  Derivs derivatives(double sway) const;
+  // The linkage at `sway` and its central differences, memoised (see linkage_cache_).
+  const Derivs& derivatives(double sway) const;
+  CoronalPose solve_pose(double sway) const;  // the closed-form linkage, uncached
 
   double ankle_z_, y_l_, y_r_, leg_length_, hip_separation_;
   double leg_mass_, leg_com_, leg_inertia_, hat_mass_, hat_com_, hat_inertia_;
   double shoulder_, waist_;
   double tilt_l0_ = 0.0, tilt_r0_ = 0.0, pelvis0_ = 0.0;
+  CoronalPose upright_{};  // solve_pose(0.0): the reference of whole_body_com and the shoulders
+
+  // Speed only, never the result: a physics step asks for the linkage at the same sway about
+  // twenty times (dynamics, hip angles, walker errors, truth, fall checks), and the next step
+  // starts from the sway this one ended on. solve_pose is a pure function of sway, so handing
+  // back the last solve for the same bit pattern gives bit-identical results (sim/README.md
+  // "Speed"). Not safe for concurrent calls on one model: each World owns its model and steps
+  // it from one thread.
+  struct LinkageCache {
+    bool valid = false;
+    double sway = 0.0;
+    Derivs d{};
+  };
+  mutable LinkageCache linkage_cache_;
 };
 
 }  // namespace stance::sim
