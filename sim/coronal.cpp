@@ -85,7 +85,9 @@ bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == s
 CoronalPose CoronalModel::pose(double sway) const {
   if (linkage_cache_.valid && same_bits(sway, linkage_cache_.sway)) return linkage_cache_.d.p;
   if (same_bits(sway, 0.0)) return upright_;
-  return solve_pose(sway);
+  // A standing step asks for the derivatives at this sway too (hip angles, dynamics): solve
+  // them now, once.
+  return derivatives(sway).p;
 }
 
 CoronalPose CoronalModel::solve_pose(double sway) const {

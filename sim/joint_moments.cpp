@@ -23,7 +23,7 @@ void add_muscle_moments(const MuscleBank& muscles, const JointKinematics& k, Joi
       const double lengthening = -sign * k.angle[side][dof];
       const double shortening_rate = sign * k.rate[side][dof];
       out.moment[side][dof] += drive * act.max_moment_nm * u.share *
-                               moment_angle_factor(act.dof, positive, lengthening) *
+                               u.angle_curves[a].factor(lengthening) *
                                moment_velocity_factor(shortening_rate);
     }
   }

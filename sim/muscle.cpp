@@ -74,11 +74,27 @@ MuscleBank::MuscleBank(const std::vector<config::Muscle>& muscles, const MuscleP
       throw std::invalid_argument("simulated subject: channel " + std::to_string(m.channel) +
                                   " is used by both " + it->second + " and " + m.name);
     }
+    for (std::size_t a = 0; a < u.group->action_count; ++a) {
+      const MuscleAction& act = u.group->actions[a];
+      u.angle_curves[a] = angle_curve(act.dof, act.max_moment_nm > 0.0);
+    }
     ++electrodes[{parsed.side, parsed.abbrev}];
     units_.push_back(std::move(u));
   }
   for (MuscleUnit& u : units_) {
     u.share *= 1.0 / electrodes[{u.side, std::string(u.group->abbrev)}];
+  }
+  constexpr int kLookupChannels = 1024;
+  const bool small = std::all_of(units_.begin(), units_.end(), [](const MuscleUnit& u) {
+    return u.channel >= 0 && u.channel <= kLookupChannels;
+  });
+  if (small) {
+    int highest = 0;
+    for (const MuscleUnit& u : units_) highest = std::max(highest, u.channel);
+    index_by_channel_.assign(static_cast<std::size_t>(highest) + 1, units_.size());
+    for (std::size_t i = 0; i < units_.size(); ++i) {
+      index_by_channel_[static_cast<std::size_t>(units_[i].channel)] = i;
+    }
   }
   pending_.resize(units_.size());
   delayed_pw_.assign(units_.size(), 0.0);
@@ -86,6 +102,10 @@ MuscleBank::MuscleBank(const std::vector<config::Muscle>& muscles, const MuscleP
 }
 
 std::size_t MuscleBank::index_of_channel(int channel) const {
+  if (!index_by_channel_.empty()) {
+    const bool listed = channel >= 0 && static_cast<std::size_t>(channel) < index_by_channel_.size();
+    return listed ? index_by_channel_[static_cast<std::size_t>(channel)] : units_.size();
+  }
   for (std::size_t i = 0; i < units_.size(); ++i) {
     if (units_[i].channel == channel) return i;
   }
@@ -110,17 +130,26 @@ void MuscleBank::command(int channel, int pw_us, double amplitude_ma, Nanos at) 
 }
 
 void MuscleBank::step(Nanos t, double dt_s) {
-  const double rise = 1.0 - std::exp(-dt_s / params_.rise_s);
-  const double fall = 1.0 - std::exp(-dt_s / params_.fall_s);
+  if (dt_s != factors_dt_s_) {
+    rise_factor_ = 1.0 - std::exp(-dt_s / params_.rise_s);
+    fall_factor_ = 1.0 - std::exp(-dt_s / params_.fall_s);
+    factors_dt_s_ = dt_s;
+  }
+  const double rise = rise_factor_;
+  const double fall = fall_factor_;
   for (std::size_t i = 0; i < units_.size(); ++i) {
     MuscleUnit& u = units_[i];
     auto& queue = pending_[i];
-    while (!queue.empty() && queue.front().effective_at <= t) {
-      delayed_pw_[i] = queue.front().pw_us;
-      delayed_amplitude_[i] = queue.front().amplitude_ma;
-      queue.pop_front();
+    if (!queue.empty() && queue.front().effective_at <= t) {
+      while (!queue.empty() && queue.front().effective_at <= t) {
+        delayed_pw_[i] = queue.front().pw_us;
+        delayed_amplitude_[i] = queue.front().amplitude_ma;
+        queue.pop_front();
+      }
+      // Recruitment is a function of the delayed output alone: it changes only here (it starts
+      // at recruitment_of(u, 0, 0) = 0, the MuscleUnit default).
+      u.recruitment = recruitment_of(u, delayed_pw_[i], delayed_amplitude_[i]);
     }
-    u.recruitment = recruitment_of(u, delayed_pw_[i], delayed_amplitude_[i]);
     u.activation += (u.recruitment > u.activation ? rise : fall) * (u.recruitment - u.activation);
     if (params_.fatigue) {
       const double t_fat = u.surface ? params_.fatigue_surface_s : params_.fatigue_implanted_s;

@@ -3,6 +3,7 @@
 // delivers (PW, amplitude) -> electromechanical delay -> recruitment -> first-order activation
 // with different rise and fall times -> optional fatigue. The joint moments they make are in
 // joint_moments.hpp.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -43,6 +44,8 @@ struct MuscleUnit {
   // Of the group's moments: the electrode's fraction (electrode_fraction) over the number of
   // electrodes on this muscle and side (l_gx_1, l_gx_2 share GX).
   double share = 1.0;
+  // angle_curve() of each of the group's actions, looked up once (joint_moments.cpp).
+  std::array<AngleCurve, 3> angle_curves{};
   int channel = 0;
   double threshold_us = 0.0;
   double saturation_us = 0.0;
@@ -95,7 +98,14 @@ class MuscleBank {
   };
   MuscleParams params_;
   Nanos delay_ = 0;
+  // 1 - exp(-dt / rise) and 1 - exp(-dt / fall) for the last step's dt: the physics runs at a
+  // fixed step, so they are computed once rather than every step (same values).
+  double factors_dt_s_ = -1.0;
+  double rise_factor_ = 0.0, fall_factor_ = 0.0;
   std::vector<MuscleUnit> units_;
+  // channel -> index into units_ (size() for none) when every channel is in [0, 1024], so
+  // that a stimulator write does not search the bank per channel; empty otherwise.
+  std::vector<std::size_t> index_by_channel_;
   std::vector<std::deque<Pending>> pending_;
   std::vector<double> delayed_pw_, delayed_amplitude_;
 };

@@ -55,11 +55,6 @@ constexpr std::array<MuscleGroup, 16> kGroups{{
     {"ql", "quadratus lumborum (assumed)", {{{D::trunk_lateral, 20.0}}}, 1},
 }};
 
-struct AngleCurve {
-  double at_reference;  // factor at the upright reference posture
-  double slope;         // per rad of lengthening
-};
-
 // Linear approximations, clamped to [0, 1], of the isometric moment-angle curves of the lower
 // limb (shapes after Anderson, Madigan & Nussbaum 2007, J Biomech 40:3105, "Maximum voluntary
 // joint torque as a function of joint angle and angular velocity"): each muscle is strongest
@@ -72,7 +67,9 @@ struct AngleCurve {
 //   extensors then hold the hips slightly hyperextended instead of folding the subject
 //   backwards, as seed 000 §II.F reports for maximal stimulation ("< 5 deg into
 //   hyper-extension").
-AngleCurve curve(MuscleDof dof, bool positive_moment) {
+}  // namespace
+
+AngleCurve angle_curve(MuscleDof dof, bool positive_moment) {
   switch (dof) {
     case D::ankle_pf: return positive_moment ? AngleCurve{0.75, 0.9} : AngleCurve{0.8, 0.8};
     case D::knee_ext: return positive_moment ? AngleCurve{0.6, 0.8} : AngleCurve{0.7, 0.5};
@@ -86,15 +83,6 @@ AngleCurve curve(MuscleDof dof, bool positive_moment) {
   }
   return AngleCurve{1.0, 0.0};
 }
-
-// Maximum shortening velocity as a joint angular velocity: ~10 optimal fibre lengths per second
-// (Zajac 1989, seed 000 ref [27]) over fibre-length to moment-arm ratios of ~1-2 gives
-// 10-20 rad/s; we take the slow end for atrophied, stimulated muscle.
-constexpr double kMaxShorteningRadS = 12.0;
-constexpr double kHillCurvature = 0.25;  // Hill's a / F0
-constexpr double kEccentricMax = 1.5;
-
-}  // namespace
 
 const MuscleGroup& muscle_group(std::string_view abbrev) {
   const auto it = std::find_if(kGroups.begin(), kGroups.end(),
@@ -120,20 +108,7 @@ double electrode_fraction(std::string_view abbrev, config::Electrode electrode) 
 }
 
 double moment_angle_factor(MuscleDof dof, bool positive_moment, double lengthening_rad) {
-  const AngleCurve c = curve(dof, positive_moment);
-  return std::clamp(c.at_reference + c.slope * lengthening_rad, 0.0, 1.0);
-}
-
-double moment_velocity_factor(double shortening_rad_s) {
-  const double v = shortening_rad_s / kMaxShorteningRadS;
-  if (v >= 0.0) {
-    return v >= 1.0 ? 0.0 : (1.0 - v) / (1.0 + v / kHillCurvature);
-  }
-  // Lengthening: rises from 1 with twice the shortening slope and saturates at 1.5
-  // (the eccentric plateau of Katz 1939, as used by Zajac 1989).
-  const double s = -v;
-  const double rise = 2.0 * (1.0 + 1.0 / kHillCurvature) * s;
-  return 1.0 + (kEccentricMax - 1.0) * rise / (rise + (kEccentricMax - 1.0));
+  return angle_curve(dof, positive_moment).factor(lengthening_rad);
 }
 
 }  // namespace stance::sim

@@ -50,8 +50,11 @@ double PosturalNoise::step(double dt_s) {
     held_ = rng_.uniform_pm_sqrt3();
   }
   // Exact discretisation of the first-order low-pass (time constant 1 / (2 pi fc)).
-  const double alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * cutoff_hz_ * dt_s);
-  filtered_ += alpha * (held_ - filtered_);
+  if (dt_s != alpha_dt_s_) {
+    alpha_ = 1.0 - std::exp(-2.0 * std::numbers::pi * cutoff_hz_ * dt_s);
+    alpha_dt_s_ = dt_s;
+  }
+  filtered_ += alpha_ * (held_ - filtered_);
   return value();
 }
 

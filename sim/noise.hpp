@@ -44,6 +44,9 @@ class PosturalNoise {
   double since_draw_s_;
   double held_ = 0.0;
   double filtered_ = 0.0;
+  // The low pass's factor for the last dt (the physics step is fixed: computed once).
+  double alpha_dt_s_ = -1.0;
+  double alpha_ = 0.0;
 };
 
 }  // namespace stance::sim

@@ -1,6 +1,8 @@
 #include "sim/sagittal.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "core/units.hpp"
 
@@ -18,11 +20,22 @@ SagittalModel::SagittalModel(const Anthropometry& a, double waist_above_hip)
       shoulder_(a.shoulder_above_hip),
       waist_(waist_above_hip) {}
 
+SagittalModel::SinCos SagittalModel::trig(TrigMemo& memo, double angle) {
+  if (!memo.valid ||
+      std::bit_cast<std::uint64_t>(angle) != std::bit_cast<std::uint64_t>(memo.angle)) {
+    memo.value = {std::sin(angle), std::cos(angle)};
+    memo.angle = angle;
+    memo.valid = true;
+  }
+  return memo.value;
+}
+
 SagittalAccel SagittalModel::accelerations(const SagittalState& s,
                                            const SagittalLoads& loads) const {
   // Lagrange's equations of the double pendulum, inverted (angles from the upward vertical).
-  const double c12 = std::cos(s.leg - s.hat);
-  const double s12 = std::sin(s.leg - s.hat);
+  const SinCos relative = trig(relative_memo_, s.leg - s.hat);
+  const double c12 = relative.cos;
+  const double s12 = relative.sin;
   const double coupling = hat_mass_ * leg_length_ * hat_com_;
   const double m11 = legs_inertia_ankle_ + hat_mass_ * leg_length_ * leg_length_;
   const double m12 = coupling * c12;
@@ -47,23 +60,23 @@ SagittalAccel SagittalModel::accelerations(const SagittalState& s,
 }
 
 PlaneVec SagittalModel::leg_com(const SagittalState& s) const {
-  return {legs_com_ * std::sin(s.leg), ankle_z_ + legs_com_ * std::cos(s.leg)};
+  return {legs_com_ * leg_trig(s.leg).sin, ankle_z_ + legs_com_ * leg_trig(s.leg).cos};
 }
 
 PlaneVec SagittalModel::hip(const SagittalState& s) const {
-  return {leg_length_ * std::sin(s.leg), ankle_z_ + leg_length_ * std::cos(s.leg)};
+  return {leg_length_ * leg_trig(s.leg).sin, ankle_z_ + leg_length_ * leg_trig(s.leg).cos};
 }
 
 PlaneVec SagittalModel::hat_com(const SagittalState& s) const {
-  return hip(s) + PlaneVec{hat_com_ * std::sin(s.hat), hat_com_ * std::cos(s.hat)};
+  return hip(s) + PlaneVec{hat_com_ * hat_trig(s.hat).sin, hat_com_ * hat_trig(s.hat).cos};
 }
 
 PlaneVec SagittalModel::shoulder(const SagittalState& s) const {
-  return hip(s) + PlaneVec{shoulder_ * std::sin(s.hat), shoulder_ * std::cos(s.hat)};
+  return hip(s) + PlaneVec{shoulder_ * hat_trig(s.hat).sin, shoulder_ * hat_trig(s.hat).cos};
 }
 
 PlaneVec SagittalModel::waist(const SagittalState& s) const {
-  return hip(s) + PlaneVec{waist_ * std::sin(s.hat), waist_ * std::cos(s.hat)};
+  return hip(s) + PlaneVec{waist_ * hat_trig(s.hat).sin, waist_ * hat_trig(s.hat).cos};
 }
 
 PlaneVec SagittalModel::moving_com(const SagittalState& s) const {
@@ -71,40 +84,42 @@ PlaneVec SagittalModel::moving_com(const SagittalState& s) const {
 }
 
 PlaneVec SagittalModel::moving_com_velocity(const SagittalState& s) const {
-  const PlaneVec leg_v{legs_com_ * std::cos(s.leg) * s.leg_rate,
-                       -legs_com_ * std::sin(s.leg) * s.leg_rate};
-  const PlaneVec hip_v{leg_length_ * std::cos(s.leg) * s.leg_rate,
-                       -leg_length_ * std::sin(s.leg) * s.leg_rate};
-  const PlaneVec hat_v = hip_v + PlaneVec{hat_com_ * std::cos(s.hat) * s.hat_rate,
-                                          -hat_com_ * std::sin(s.hat) * s.hat_rate};
+  const PlaneVec leg_v{legs_com_ * leg_trig(s.leg).cos * s.leg_rate,
+                       -legs_com_ * leg_trig(s.leg).sin * s.leg_rate};
+  const PlaneVec hip_v{leg_length_ * leg_trig(s.leg).cos * s.leg_rate,
+                       -leg_length_ * leg_trig(s.leg).sin * s.leg_rate};
+  const PlaneVec hat_v = hip_v + PlaneVec{hat_com_ * hat_trig(s.hat).cos * s.hat_rate,
+                                          -hat_com_ * hat_trig(s.hat).sin * s.hat_rate};
   return (1.0 / moving_mass()) * (legs_mass_ * leg_v + hat_mass_ * hat_v);
 }
 
 PlaneVec SagittalModel::momentum_rate(const SagittalState& s, const SagittalAccel& acc) const {
-  const auto point_acc = [](double r, double angle, double rate, double ddot) {
-    return PlaneVec{r * (std::cos(angle) * ddot - std::sin(angle) * rate * rate),
-                    -r * (std::sin(angle) * ddot + std::cos(angle) * rate * rate)};
+  const auto point_acc = [](double r, SinCos angle, double rate, double ddot) {
+    return PlaneVec{r * (angle.cos * ddot - angle.sin * rate * rate),
+                    -r * (angle.sin * ddot + angle.cos * rate * rate)};
   };
-  const PlaneVec leg_a = point_acc(legs_com_, s.leg, s.leg_rate, acc.leg);
-  const PlaneVec hat_a = point_acc(leg_length_, s.leg, s.leg_rate, acc.leg) +
-                         point_acc(hat_com_, s.hat, s.hat_rate, acc.hat);
+  const SinCos leg = leg_trig(s.leg);
+  const SinCos hat = hat_trig(s.hat);
+  const PlaneVec leg_a = point_acc(legs_com_, leg, s.leg_rate, acc.leg);
+  const PlaneVec hat_a = point_acc(leg_length_, leg, s.leg_rate, acc.leg) +
+                         point_acc(hat_com_, hat, s.hat_rate, acc.hat);
   return legs_mass_ * leg_a + hat_mass_ * hat_a;
 }
 
 void SagittalModel::generalised(const SagittalState& s, double above_hip, PlaneVec force,
                                 double& on_leg, double& on_hat) const {
-  on_leg = leg_length_ * (std::cos(s.leg) * force.h - std::sin(s.leg) * force.v);
-  on_hat = above_hip * (std::cos(s.hat) * force.h - std::sin(s.hat) * force.v);
+  on_leg = leg_length_ * (leg_trig(s.leg).cos * force.h - leg_trig(s.leg).sin * force.v);
+  on_hat = above_hip * (hat_trig(s.hat).cos * force.h - hat_trig(s.hat).sin * force.v);
 }
 
 void SagittalModel::gravity(const SagittalState& s, double& on_leg, double& on_hat) const {
-  on_leg = (legs_mass_ * legs_com_ + hat_mass_ * leg_length_) * kGravity * std::sin(s.leg);
-  on_hat = hat_mass_ * hat_com_ * kGravity * std::sin(s.hat);
+  on_leg = (legs_mass_ * legs_com_ + hat_mass_ * leg_length_) * kGravity * leg_trig(s.leg).sin;
+  on_hat = hat_mass_ * hat_com_ * kGravity * hat_trig(s.hat).sin;
 }
 
 double SagittalModel::energy(const SagittalState& s) const {
   const double m11 = legs_inertia_ankle_ + hat_mass_ * leg_length_ * leg_length_;
-  const double m12 = hat_mass_ * leg_length_ * hat_com_ * std::cos(s.leg - s.hat);
+  const double m12 = hat_mass_ * leg_length_ * hat_com_ * trig(relative_memo_, s.leg - s.hat).cos;
   const double m22 = hat_inertia_com_ + hat_mass_ * hat_com_ * hat_com_;
   const double kinetic = 0.5 * (m11 * s.leg_rate * s.leg_rate +
                                 2.0 * m12 * s.leg_rate * s.hat_rate +

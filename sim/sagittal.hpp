@@ -65,8 +65,26 @@ class SagittalModel {
   double energy(const SagittalState& s) const;  // kinetic + potential, for tests
 
  private:
+  struct SinCos {
+    double sin = 0.0, cos = 1.0;
+  };
+  // Speed only, never the result: a physics step takes the sine and cosine of the same leg
+  // and HAT angles about twenty times (dynamics, momentum, walker errors, truth, fall checks).
+  // Each memo hands back the last values for the same bit pattern of its angle, which are
+  // the values std::sin and std::cos would return again (sim/README.md "Speed"). Not safe
+  // for concurrent calls on one model: each World owns its model and steps it from one thread.
+  struct TrigMemo {
+    bool valid = false;
+    double angle = 0.0;
+    SinCos value{};
+  };
+  static SinCos trig(TrigMemo& memo, double angle);
+  SinCos leg_trig(double leg) const { return trig(leg_memo_, leg); }
+  SinCos hat_trig(double hat) const { return trig(hat_memo_, hat); }
+
   double ankle_z_, leg_length_, legs_mass_, legs_com_, legs_inertia_ankle_;
   double hat_mass_, hat_com_, hat_inertia_com_, shoulder_, waist_;
+  mutable TrigMemo leg_memo_, hat_memo_, relative_memo_;
 };
 
 }  // namespace stance::sim

@@ -17,7 +17,7 @@ drivers::IoResult SimStimulator::do_write(const safety::SafeStimCommand& command
 }
 
 drivers::IoResult SimStimulator::do_read(StimulatorStatus& status) {
-  status = world_.stimulator_status();
+  world_.read_stimulator_status(status);
   return drivers::IoResult::ok;
 }
 

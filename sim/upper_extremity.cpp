@@ -29,6 +29,7 @@ UpperExtremity::UpperExtremity(const UpperExtremityParams& params, double body_w
         "simulated upper extremity: dt, activation, follow time and force cap must be > 0; "
         "delay, gains and support >= 0");
   }
+  activation_alpha_ = 1.0 - std::exp(-dt_s_ / params_.activation_s);
   max_force_n_ = params.max_force_fraction_bw * body_weight_n;
   support_n_ = params.support_fraction_bw * body_weight_n;
   const auto steps = static_cast<std::size_t>(std::llround(params.delay_s / dt_s));
@@ -42,7 +43,7 @@ Vec2 UpperExtremity::step(Vec2 error, Vec2 error_rate, Vec2 cop_error) {
   const Vec2 delayed = delay_line_[head_];
   delay_line_[head_] = command;
   head_ = (head_ + 1) % delay_line_.size();
-  const double alpha = 1.0 - std::exp(-dt_s_ / params_.activation_s);
+  const double alpha = activation_alpha_;
   voluntary_.x += alpha * (delayed.x - voluntary_.x);
   voluntary_.y += alpha * (delayed.y - voluntary_.y);
 

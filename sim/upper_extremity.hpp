@@ -98,6 +98,7 @@ class UpperExtremity {
  private:
   UpperExtremityParams params_;
   double dt_s_;
+  double activation_alpha_ = 0.0;  // 1 - exp(-dt / activation_s): fixed with the step
   double max_force_n_;
   double support_n_;
   std::vector<Vec2> delay_line_;  // voluntary command, one per physics step

@@ -139,7 +139,11 @@ double World::walker_force_n() const {
 
 void World::step(Nanos t, double dt) {
   muscles_.step(t, dt);
-  const double follow = 1.0 - std::exp(-dt / ue_.params().target_follow_s);
+  if (dt != follow_dt_s_) {
+    follow_ = 1.0 - std::exp(-dt / ue_.params().target_follow_s);
+    follow_dt_s_ = dt;
+  }
+  const double follow = follow_;
   com_reference_filtered_m_.x += follow * (com_reference_m_.x - com_reference_filtered_m_.x);
   com_reference_filtered_m_.y += follow * (com_reference_m_.y - com_reference_filtered_m_.y);
   cop_reference_filtered_m_.x += follow * (cop_reference_m_.x - cop_reference_filtered_m_.x);

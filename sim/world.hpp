@@ -125,6 +125,9 @@ class World {
   JointSample joints();
   ActuatorStatus actuator();
   StimulatorStatus stimulator_status();
+  // The same into `status`, reusing its channel storage (the simulated driver's read, every
+  // control tick).
+  void read_stimulator_status(StimulatorStatus& status);
 
   const Truth& truth() const { return truth_; }
   double walker_force_n() const;  // magnitude of the walker's resultant on the subject
@@ -151,6 +154,9 @@ class World {
   BodyPose seated_pose() const;
   BodyPose current_pose() const;  // of the standing or fallen body
   BodyPose pose_of(const SagittalState& sag, const CoronalState& cor, Vec3 walker_force) const;
+  // pose_of without its ground reaction (left default): angles, centre of mass, shoulders.
+  BodyPose kinematic_pose(const SagittalState& sag, const CoronalState& cor,
+                          Vec3 walker_force) const;
   // The standing posture the current stimulation holds with the CoP on the target (or as close
   // as the subject gets it) and the arms carrying their steady load (returned in walker_hold).
   // scan_steps: arm forces tried per side of zero when the target cannot be met exactly
@@ -201,6 +207,9 @@ class World {
   // The CoP the subject holds with the display: the target, or as close as that posture gets.
   Vec2 cop_reference_m_{};
   Vec2 cop_reference_filtered_m_{};
+  // 1 - exp(-dt / target_follow_s) for the last step's dt (fixed step: computed once).
+  double follow_dt_s_ = -1.0;
+  double follow_ = 0.0;
   PosturalNoise ankle_noise_, hip_noise_, coronal_noise_;
   Rng sensor_rng_;
 

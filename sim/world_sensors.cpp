@@ -1,5 +1,8 @@
 // What the simulated sensors report: the true plate wrenches, walker forces and joint angles
 // plus seeded white noise, stamped with world time.
+#include <utility>
+#include <vector>
+
 #include "core/units.hpp"
 #include "sim/world.hpp"
 
@@ -100,16 +103,24 @@ ActuatorStatus World::actuator() { return actuator_.status(now_); }
 
 StimulatorStatus World::stimulator_status() {
   StimulatorStatus st;
-  st.stamp = now_;
+  read_stimulator_status(st);
+  return st;
+}
+
+void World::read_stimulator_status(StimulatorStatus& status) {
+  std::vector<ChannelStatus> channels = std::move(status.channels);
+  status = StimulatorStatus{};  // every other field as a fresh status has it
+  channels.clear();
   for (const MuscleUnit& u : muscles_.units()) {
     ChannelStatus c;
     c.channel = u.channel;
     c.applied_pw_us = u.applied_pw_us;
     c.applied_amplitude_ma = u.applied_amplitude_ma;
     c.state = ChannelState::ok;
-    st.channels.push_back(c);
+    channels.push_back(c);
   }
-  return st;
+  status.channels = std::move(channels);
+  status.stamp = now_;
 }
 
 }  // namespace stance::sim

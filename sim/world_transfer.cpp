@@ -109,14 +109,20 @@ void World::release() {
 
 BodyPose World::pose_of(const SagittalState& sag, const CoronalState& cor,
                         Vec3 walker_force) const {
+  BodyPose p = kinematic_pose(sag, cor, walker_force);
+  const std::array<KneeState, 2> locked{};
+  p.ground = evaluate(sag, cor, locked, walker_force, {}, 0, 0, 0).ground;
+  return p;
+}
+
+BodyPose World::kinematic_pose(const SagittalState& sag, const CoronalState& cor,
+                               Vec3 walker_force) const {
   BodyPose p;
   p.sagittal = sag;
   p.coronal = cor;
   p.walker_force_n = walker_force;
   p.com_m = whole_body_com(sag, cor);
   p.shoulder_m = shoulder_position(sag, cor);
-  const std::array<KneeState, 2> locked{};
-  p.ground = evaluate(sag, cor, locked, walker_force, {}, 0, 0, 0).ground;
   const HipAbduction abd = cor_model_.hip_abduction(cor);
   p.joint_angle[j(Joint::trunk_pitch)] = -sag.hat;
   p.joint_angle[j(Joint::r_ankle_pf)] = -sag.leg;
@@ -129,7 +135,8 @@ BodyPose World::pose_of(const SagittalState& sag, const CoronalState& cor,
 }
 
 BodyPose World::current_pose() const {
-  BodyPose p = pose_of(sag_, cor_, walker_force_);
+  // The ground reaction is the one the last step computed (no static re-evaluation).
+  BodyPose p = kinematic_pose(sag_, cor_, walker_force_);
   p.ground = ground_;
   p.joint_angle[j(Joint::r_knee_fe)] = -knees_[kR].flexion;
   p.joint_angle[j(Joint::l_knee_fe)] = -knees_[kL].flexion;
