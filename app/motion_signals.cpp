@@ -26,9 +26,10 @@ void MotionSignals::update(Nanos now, bool cop_valid, Vec2 cop_mm, Vec3 walker_n
   }
   if (ring_count_ == cop_ring_.size()) {
     Vec2 recent{}, earlier{};
+    std::size_t at = ring_next_;  // the oldest sample; wrapped by hand, not by % per sample
     for (std::size_t k = 0; k < cop_ring_.size(); ++k) {
-      // k = 0 is the oldest sample.
-      const Vec2 c = cop_ring_[(ring_next_ + k) % cop_ring_.size()];
+      const Vec2 c = cop_ring_[at];
+      if (++at == cop_ring_.size()) at = 0;
       Vec2& sum = k < window_samples_ ? earlier : recent;
       sum.x += c.x;
       sum.y += c.y;

@@ -132,6 +132,8 @@ void BM_FeedbackHalfProtocolS1(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
   report_simulated(state, simulated_s);
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FeedbackHalfProtocolS1)->Unit(benchmark::kSecond)->Iterations(1);
 
