@@ -79,7 +79,9 @@ CoronalModel::CoronalModel(const Anthropometry& a, double y_left_ankle, double y
 
 namespace {
 // Bit-pattern equality: the memo must not merge -0.0 with 0.0 (nor treat NaN as unequal).
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 }  // namespace
 
 CoronalPose CoronalModel::pose(double sway) const {

@@ -103,8 +103,8 @@ MuscleBank::MuscleBank(const std::vector<config::Muscle>& muscles, const MuscleP
 
 std::size_t MuscleBank::index_of_channel(int channel) const {
   if (!index_by_channel_.empty()) {
-    const bool listed = channel >= 0 && static_cast<std::size_t>(channel) < index_by_channel_.size();
-    return listed ? index_by_channel_[static_cast<std::size_t>(channel)] : units_.size();
+    const auto slot = static_cast<std::size_t>(channel);
+    return channel >= 0 && slot < index_by_channel_.size() ? index_by_channel_[slot] : units_.size();
   }
   for (std::size_t i = 0; i < units_.size(); ++i) {
     if (units_[i].channel == channel) return i;
