@@ -1,0 +1,26 @@
+# The offline design room (issue 12): stance-design and the library its subcommands share.
+# Only this room links pagmo (and, in its subrooms, MPI and the least-squares solver).
+find_package(pagmo REQUIRED)  # Debian libpagmo-dev: pagmo-config.cmake, target Pagmo::pagmo
+find_package(OpenSSL REQUIRED)
+
+add_library(stance_design STATIC
+  cop_objective.cpp
+  file_digest.cpp
+  problem_file.cpp
+  tune_bfe.cpp
+  tune_checkpoint.cpp
+  tune_command.cpp
+  tune_evolution.cpp
+  tune_problem.cpp)
+target_link_libraries(stance_design PUBLIC
+  stance_app stance_config Pagmo::pagmo CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+  tomlplusplus::tomlplusplus OpenSSL::Crypto Threads::Threads stance_warnings)
+
+add_executable(stance-design main.cpp)
+target_link_libraries(stance-design PRIVATE stance_design stance_warnings)
+
+foreach(sub identify mpi)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

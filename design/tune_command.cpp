@@ -1,0 +1,269 @@
+#include "design/tune_command.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+
+#include "config/load.hpp"
+#include "config/write_profile.hpp"
+#include "design/file_digest.hpp"
+#include "design/tune_checkpoint.hpp"
+#include "design/tune_evolution.hpp"
+
+namespace stance::design {
+
+namespace {
+
+BfeFactory& mpi_factory() {
+  static BfeFactory f;
+  return f;
+}
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) { g_stop.store(true); }
+
+std::string toml_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') { out += "\\n"; continue; }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string number_text(double v) { return fmt::format("{}", v); }  // shortest round-trip
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string duration_text(double s) {
+  if (!(s >= 0) || s > 1e7) return "?";
+  const long v = static_cast<long>(s + 0.5);
+  return v >= 3600 ? fmt::format("{}h{:02}m", v / 3600, v / 60 % 60)
+                   : fmt::format("{}m{:02}s", v / 60, v % 60);
+}
+
+std::string convergence_csv(const std::vector<SearchedParameter>& params, const EvaluationLog& log) {
+  std::string out = "evaluation";
+  for (const SearchedParameter& p : params) {
+    out += ',';
+    out += p.name;
+  }
+  out += ",objective,feasible\n";
+  for (std::size_t i = 0; i < log.f.size(); ++i) {
+    out += std::to_string(i + 1);
+    for (double v : log.x[i]) {
+      out += ',';
+      out += number_text(v);
+    }
+    out += ',';
+    out += number_text(log.f[i]);
+    out += is_feasible(log.f[i]) ? ",true\n" : ",false\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+void set_mpi_bfe_factory(BfeFactory factory) { mpi_factory() = std::move(factory); }
+
+PreparedTune prepare_tune(const TuneCommandOptions& o) {
+  TuneProblem problem = load_tune_problem(o.problem_file);
+  if (!o.objective.empty()) {
+    if (!parse_objective_kind(o.objective, problem.objective.kind)) {
+      throw std::invalid_argument("--objective " + o.objective + ": must be ue, cop or weighted");
+    }
+    if (problem.objective.kind == ObjectiveKind::weighted && !problem.objective.weighted_declared) {
+      throw std::invalid_argument("--objective weighted: " + o.problem_file +
+                                  " declares no [objective.weighted] sum {ue = w1, cop = w2}");
+    }
+  }
+  if (o.budget) {
+    if (*o.budget == 0) throw std::invalid_argument("--budget 0: must be at least 1 evaluation");
+    if (*o.budget < problem.algorithm.population) {
+      throw std::invalid_argument(fmt::format(
+          "--budget {}: must be at least the population ({} evaluations, {} algorithm.population)",
+          *o.budget, problem.algorithm.population, o.problem_file));
+    }
+    problem.algorithm.budget = *o.budget;
+  }
+  const config::Profile profile = config::load_profile_by_name(o.subject, o.limits_file);
+  check_against_profile(problem, profile);
+
+  PreparedTune t;
+  t.problem_sha256 = sha256_of_file(o.problem_file);
+  auto context = std::make_shared<CopTuningContext>();
+  context->profile = profile;
+  context->problem = problem;
+  context->baseline = measure_baseline(profile, problem.set);
+  t.context = context;
+  t.problem = pagmo::problem(CopTuningProblem(context));
+  t.identity = fmt::format("problem sha256 {}; subject {} (sha256 {}); objective {}; seed {}; {} x {}",
+                           t.problem_sha256, profile.subject.name,
+                           sha256_of_file(profile.source_file), to_string(problem.objective.kind),
+                           o.seed, problem.algorithm.name, problem.algorithm.population);
+  return t;
+}
+
+int run_tune_command(const TuneCommandOptions& o, const std::string& command_line) {
+  PreparedTune tune;
+  try {
+    tune = prepare_tune(o);
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "tune refused; nothing was written:\n%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tune refused; nothing was written: %s\n", e.what());
+    return 2;
+  }
+  const TuneProblem& problem = tune.context->problem;
+
+  g_stop.store(false);
+  pagmo::bfe bfe;
+  if (o.bfe == "mpi") {
+    if (!mpi_factory()) {
+      std::fprintf(stderr, "tune refused: --bfe mpi, but this stance-design has no MPI evaluator\n");
+      return 2;
+    }
+    bfe = mpi_factory()(&g_stop);
+  } else {
+    bfe = pagmo::bfe(ThreadPoolBfe(o.threads, &g_stop));
+  }
+
+  const bool tty = isatty(fileno(stderr)) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t first_evaluations = 0;
+  bool first_report = true;
+  EvolutionOptions eo;
+  eo.algorithm = problem.algorithm.name;
+  eo.population = problem.algorithm.population;
+  eo.budget = problem.algorithm.budget;
+  eo.seed = o.seed;
+  eo.checkpoint = o.checkpoint;
+  eo.identity = tune.identity;
+  eo.stop = &g_stop;
+  eo.progress = [&](const EvolutionProgress& p) {
+    if (first_report) {  // a resumed run's rate counts only what this run evaluated
+      first_evaluations = p.evaluations;
+      first_report = false;
+    }
+    if (!tty) return;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = wall > 0 ? static_cast<double>(p.evaluations - first_evaluations) / wall : 0.0;
+    const double left = rate > 0 ? static_cast<double>(p.budget - p.evaluations) / rate : -1.0;
+    std::fprintf(stderr, "\r%zu/%zu evaluations, best %.6g%s, %.2f eval/s, %s left   ",
+                 p.evaluations, p.budget, p.best, is_feasible(p.best) ? "" : " (infeasible)", rate,
+                 left < 0 ? "?" : duration_text(left).c_str());
+    std::fflush(stderr);
+  };
+
+  auto previous = std::signal(SIGINT, on_sigint);
+  EvolutionResult result;
+  try {
+    result = evolve(tune.problem, bfe, eo);
+  } catch (const std::runtime_error& e) {
+    std::signal(SIGINT, previous);
+    std::fprintf(stderr, "tune refused; nothing was written: %s\n", e.what());
+    return 2;
+  }
+  std::signal(SIGINT, previous);
+  if (tty) std::fprintf(stderr, "\n");
+  if (result.interrupted) {
+    std::fprintf(stderr,
+                 "interrupted: no result written; %s\n",
+                 o.checkpoint.empty()
+                     ? "no --checkpoint was given, so the search is lost"
+                     : fmt::format("checkpoint {} holds generation {}; rerun the same command to resume",
+                                   o.checkpoint, result.generations).c_str());
+    return 130;
+  }
+  const std::size_t evaluations = result.log.f.size();
+  const double best_f = result.log.f[result.best_index];
+  const pagmo::vector_double& best_x = result.log.x[result.best_index];
+  if (!o.convergence.empty()) {
+    write_file_atomically(o.convergence, convergence_csv(problem.parameters, result.log));
+  }
+  if (!is_feasible(best_f)) {
+    std::fprintf(stderr, "no feasible candidate in %zu evaluations (every one fell, left a pull "
+                         "unsettled or doubled the quiet CoP RMS); nothing written\n", evaluations);
+    return 1;
+  }
+  const config::Profile& base = tune.context->profile;
+  const config::Profile tuned = with_parameters(base, problem.parameters, best_x);
+  const Evaluation best = CopTuningProblem(tune.context).evaluate(best_x);
+
+  config::ProfileOverrides overrides;
+  overrides.gains_ap = tuned.gains_ap;
+  overrides.gains_ml = tuned.gains_ml;
+  config::Provenance prov;
+  auto add = [&](const std::string& k, const std::string& v) { prov.entries.emplace_back(k, v); };
+  std::string searched = "[";
+  for (const SearchedParameter& p : problem.parameters) {
+    if (searched.size() > 1) searched += ", ";
+    searched += toml_string(p.name);
+  }
+  add("tool", toml_string("stance-design tune"));
+  add("tuned", searched + "]");
+  add("problem_file", toml_string(o.problem_file));
+  add("problem_sha256", toml_string(tune.problem_sha256));
+  add("objective", toml_string(to_string(problem.objective.kind)));
+  add("objective_value", number_text(best_f));
+  add("ue", number_text(best.ue));
+  add("cop_rmsd_mm", number_text(best.cop));
+  add("algorithm", toml_string(problem.algorithm.name));
+  add("population", std::to_string(problem.algorithm.population));
+  add("seed", std::to_string(o.seed));
+  add("budget", std::to_string(problem.algorithm.budget));
+  add("evaluations", std::to_string(evaluations));
+  add("date", toml_string(utc_now()));
+  add("command_line", toml_string(command_line));
+  config::write_profile(base, overrides, prov, o.out);
+
+  std::printf("tuned %s on %s: %s = %.6g after %zu evaluations (%zu generations of %s)\n",
+              base.subject.name.c_str(), o.problem_file.c_str(),
+              to_string(problem.objective.kind).c_str(), best_f, evaluations, result.generations,
+              problem.algorithm.name.c_str());
+  for (std::size_t i = 0; i < problem.parameters.size(); ++i) {
+    std::printf("  %s = %.6g\n", problem.parameters[i].name.c_str(), best_x[i]);
+  }
+  std::printf("wrote %s\n", o.out.c_str());
+  return 0;
+}
+
+void register_tune_command(CLI::App& app, CommandContext& context) {
+  auto o = std::make_shared<TuneCommandOptions>();
+  auto budget = std::make_shared<std::size_t>(0);
+  CLI::App* cmd = app.add_subcommand(
+      "tune", "Tune the CoP controller's gains in simulation on a problem file (issue 12 §3)");
+  cmd->add_option("--subject", o->subject, "Profile name (config/subjects/) or path")->required();
+  cmd->add_option("--problem", o->problem_file, "Problem file (config/problems/)")->required();
+  cmd->add_option("--out", o->out, "Tuned profile to write")->required();
+  cmd->add_option("--objective", o->objective, "ue | cop | weighted (default: the problem file's)")
+      ->check(CLI::IsMember({"ue", "cop", "weighted"}));
+  cmd->add_option("--budget", *budget, "Evaluations, counting the initial population (default: the problem file's)");
+  cmd->add_option("--seed", o->seed, "Seed of the search")->capture_default_str();
+  cmd->add_option("--checkpoint", o->checkpoint, "Checkpoint file: written every generation, resumed from if present");
+  cmd->add_option("--convergence", o->convergence, "CSV of every evaluation: parameters, objective, feasible");
+  cmd->add_option("--threads", o->threads, "Evaluation threads (0: every hardware thread)")->capture_default_str();
+  cmd->add_option("--bfe", o->bfe, "Batch evaluator: thread, or mpi under mpirun")
+      ->check(CLI::IsMember({"thread", "mpi"}))->capture_default_str();
+  cmd->add_option("--limits", o->limits_file, "Site limits file");
+  cmd->callback([o, budget, cmd, &context] {
+    if (cmd->count("--budget") > 0) o->budget = *budget;
+    context.exit_code = run_tune_command(*o, context.command_line);
+  });
+}
+
+}  // namespace stance::design
