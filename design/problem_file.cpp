@@ -1,5 +1,6 @@
 #include "design/problem_file.hpp"
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -21,23 +22,23 @@ constexpr double kFilterNMin = 2.0, kFilterNMax = 20.0;
 constexpr std::size_t kPopulationMin = 4;  // pso_gen needs neighbours, gaco a kernel
 
 std::string render(const toml::node& n) {
-  std::ostringstream s;
-  if (n.is_string()) s << '"' << n.value<std::string>().value_or("") << '"';
-  else if (n.is_table()) s << "{...}";
-  else if (n.is_array()) s << *n.as_array();
-  else if (n.is_integer()) s << n.value<std::int64_t>().value_or(0);
-  else if (n.is_floating_point()) s << n.value<double>().value_or(0.0);
-  else if (n.is_boolean()) s << (n.value<bool>().value_or(false) ? "true" : "false");
-  else s << "(value)";
-  return s.str();
+  if (n.is_string()) return '"' + n.value<std::string>().value_or("") + '"';
+  if (n.is_table()) return "{...}";
+  if (n.is_integer()) return std::to_string(n.value<std::int64_t>().value_or(0));
+  if (n.is_floating_point()) return fmt::format("{}", n.value<double>().value_or(0.0));
+  if (n.is_boolean()) return n.value<bool>().value_or(false) ? "true" : "false";
+  if (const toml::array* a = n.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      if (i > 0) out += ", ";
+      out += render((*a)[i]);
+    }
+    return out + "]";
+  }
+  return "(value)";
 }
 
-std::string render(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+std::string render(double v) { return fmt::format("{}", v); }  // shortest round-trip
 
 class Reader {
  public:
@@ -174,7 +175,11 @@ void read_parameters(Reader& r, const toml::table& root, TuneProblem& p) {
       }
     }
   }
-  if (p.parameters.empty() && r.table(root, "", "parameters", false) != nullptr) {
+  std::size_t declared = 0;
+  for (const char* plane : {"ap", "ml"}) {
+    if (const toml::node* n = t->get(plane); n != nullptr && n->is_table()) declared += n->as_table()->size();
+  }
+  if (declared == 0) {
     r.problem("parameters", "{}", "declares no parameter to search (known: ap.kp ap.kd ap.ki ap.n ml.kp ml.kd ml.ki ml.n)");
   }
 }
@@ -352,6 +357,10 @@ bool parse_objective_kind(const std::string& s, ObjectiveKind& out) {
 
 TuneProblem load_tune_problem(const std::filesystem::path& file) {
   Reader r(file.string());
+  if (!std::filesystem::exists(file)) {
+    r.problem("(file)", "(missing)", "no such problem file");
+    r.throw_if_any();
+  }
   toml::table root;
   try {
     root = toml::parse_file(file.string());

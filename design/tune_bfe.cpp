@@ -1,6 +1,7 @@
 #include "design/tune_bfe.hpp"
 
 #include <exception>
+#include <string>
 #include <thread>
 
 namespace stance::design {
@@ -52,9 +53,30 @@ pagmo::vector_double ThreadPoolBfe::operator()(const pagmo::problem& p,
 
 pagmo::vector_double LoggingBfe::operator()(const pagmo::problem& p,
                                             const pagmo::vector_double& dvs) const {
-  pagmo::vector_double f = (*inner_)(p, dvs);
   const std::size_t nx = p.get_nx();
   const std::size_t nf = p.get_nf();
+  const std::size_t n = nx == 0 ? 0 : dvs.size() / nx;
+  const std::size_t at = log_->f.size();
+  if (replay_ && at < replay_->f.size()) {
+    if (nf != 1 || at + n > replay_->f.size()) {
+      throw std::runtime_error("checkpoint does not replay: its log ends inside a batch");
+    }
+    pagmo::vector_double f(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const pagmo::vector_double x(dvs.begin() + static_cast<std::ptrdiff_t>(i * nx),
+                                   dvs.begin() + static_cast<std::ptrdiff_t>((i + 1) * nx));
+      if (x != replay_->x[at + i]) {
+        throw std::runtime_error("checkpoint does not replay: evaluation " + std::to_string(at + i + 1) +
+                                 " asks for other parameters than the checkpoint logged "
+                                 "(made by another stance-design?)");
+      }
+      f[i] = replay_->f[at + i];
+      log_->x.push_back(x);
+      log_->f.push_back(f[i]);
+    }
+    return f;
+  }
+  pagmo::vector_double f = (*inner_)(p, dvs);
   for (std::size_t i = 0; nx > 0 && i < dvs.size() / nx; ++i) {
     log_->x.emplace_back(dvs.begin() + static_cast<std::ptrdiff_t>(i * nx),
                          dvs.begin() + static_cast<std::ptrdiff_t>((i + 1) * nx));

@@ -43,17 +43,26 @@ struct EvaluationLog {
   std::vector<double> f;                // its (single-objective) fitness
 };
 
+// Records every evaluation. With a `replay` log (a checkpoint's), the first batches are
+// answered from it instead of simulated: the algorithm re-runs from generation 0 on the same
+// seed, asks for exactly the logged decision vectors (checked bit for bit) and so reaches the
+// checkpoint's state exactly; then evaluation goes live. (pagmo 2.18's serialisation of
+// pso_gen does not keep its velocities, so saving the algorithm would not resume exactly.)
 class LoggingBfe {
  public:
   LoggingBfe() = default;
-  LoggingBfe(pagmo::bfe inner, std::shared_ptr<EvaluationLog> log)
-      : inner_(std::make_shared<pagmo::bfe>(std::move(inner))), log_(std::move(log)) {}
+  LoggingBfe(pagmo::bfe inner, std::shared_ptr<EvaluationLog> log,
+             std::shared_ptr<const EvaluationLog> replay = nullptr)
+      : inner_(std::make_shared<pagmo::bfe>(std::move(inner))), log_(std::move(log)),
+        replay_(std::move(replay)) {}
+  // Throws std::runtime_error if a replayed batch is not the logged one.
   pagmo::vector_double operator()(const pagmo::problem& p, const pagmo::vector_double& dvs) const;
   std::string get_name() const { return "logging bfe"; }
 
  private:
   std::shared_ptr<pagmo::bfe> inner_;
   std::shared_ptr<EvaluationLog> log_;
+  std::shared_ptr<const EvaluationLog> replay_;
 };
 
 }  // namespace stance::design

@@ -2,8 +2,9 @@
 // The tune's checkpoint: after every generation the whole state of the search (the population
 // with its fitness, the generation count and every evaluation so far), written to a temporary
 // file and renamed, so a killed run leaves the last complete generation and resumes from it.
-// Each generation's algorithm is built afresh from (seed, generation), so this is all the
-// state there is: a resumed run ends with the same answer as an uninterrupted one.
+// A resumed run replays the logged evaluations through the algorithm from generation 0 on the
+// same seed (no simulation), reaching this state exactly: it ends with the same answer as an
+// uninterrupted run.
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -19,7 +20,7 @@ struct Checkpoint {
   std::size_t generation = 0;
   std::vector<pagmo::vector_double> population_x;
   std::vector<double> population_f;
-  EvaluationLog log;
+  EvaluationLog log;  // what a resumed run replays (tune_bfe.hpp's LoggingBfe)
 };
 
 // Atomic: the file is either the old checkpoint or the new one. Throws std::runtime_error.

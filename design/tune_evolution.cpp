@@ -24,29 +24,23 @@ unsigned generation_seed(std::uint64_t seed, std::size_t g) {
 
 namespace {
 
-// One generation of the named algorithm, memory off: its whole state is the population.
-pagmo::algorithm one_generation(const std::string& name, std::size_t population, unsigned seed,
+// The named algorithm, one generation per evolve call, memory on: its state between calls
+// (pso_gen's velocities, gaco's solution archive) stays in the object, so a run of G calls is
+// the algorithm's own G-generation run.
+pagmo::algorithm make_algorithm(const std::string& name, std::size_t population, unsigned seed,
                                 const pagmo::bfe& bfe) {
   if (name == "pso_gen") {
-    pagmo::pso_gen a(1u, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed);
+    pagmo::pso_gen a(1u, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, true, seed);
     a.set_bfe(bfe);
     return pagmo::algorithm(a);
   }
   if (name == "gaco") {
     const unsigned ker = static_cast<unsigned>(std::min<std::size_t>(63, population));
-    pagmo::gaco a(1u, ker, 1.0, 0.0, 0.01, 1u, 7u, 100000u, 100000u, 0.0, false, seed);
+    pagmo::gaco a(1u, ker, 1.0, 0.0, 0.01, 1u, 7u, 100000u, 100000u, 0.0, true, seed);
     a.set_bfe(bfe);
     return pagmo::algorithm(a);
   }
   throw std::invalid_argument("unknown algorithm '" + name + "' (known: pso_gen, gaco)");
-}
-
-pagmo::population rebuild(const pagmo::problem& problem, const Checkpoint& state, unsigned seed) {
-  pagmo::population pop(problem, 0u, seed);
-  for (std::size_t i = 0; i < state.population_x.size(); ++i) {
-    pop.push_back(state.population_x[i], {state.population_f[i]});
-  }
-  return pop;
 }
 
 std::size_t best_of(const EvaluationLog& log) {
@@ -55,6 +49,17 @@ std::size_t best_of(const EvaluationLog& log) {
     if (log.f[i] < log.f[best]) best = i;
   }
   return best;
+}
+
+Checkpoint snapshot(const std::string& identity, std::size_t generation,
+                    const pagmo::population& pop, const EvaluationLog& log) {
+  Checkpoint c;
+  c.identity = identity;
+  c.generation = generation;
+  c.population_x = pop.get_x();
+  for (const pagmo::vector_double& f : pop.get_f()) c.population_f.push_back(f[0]);
+  c.log = log;
+  return c;
 }
 
 }  // namespace
@@ -66,66 +71,56 @@ EvolutionResult evolve(const pagmo::problem& problem, const pagmo::bfe& bfe,
   if (o.budget < o.population) {
     throw std::invalid_argument("budget must be at least the population");
   }
-  one_generation(o.algorithm, o.population, 0u, bfe);  // refuses an unknown name up front
-
-  auto log = std::make_shared<EvaluationLog>();
-  const pagmo::bfe logging{LoggingBfe(bfe, log)};
   EvolutionResult result;
-  Checkpoint state;
-  state.identity = o.identity;
-
-  std::optional<Checkpoint> saved;
-  if (!o.checkpoint.empty()) saved = read_checkpoint(o.checkpoint);
-  if (saved) {
-    if (saved->identity != o.identity) {
-      throw std::runtime_error(o.checkpoint.string() +
-                               ": checkpoint of another tune (problem, subject, seed or algorithm differ); "
-                               "remove it or give another --checkpoint");
+  std::shared_ptr<const EvaluationLog> replay;
+  if (!o.checkpoint.empty()) {
+    if (std::optional<Checkpoint> saved = read_checkpoint(o.checkpoint)) {
+      if (saved->identity != o.identity) {
+        throw std::runtime_error(o.checkpoint.string() +
+                                 ": checkpoint of another tune (problem, subject, seed or algorithm differ); "
+                                 "remove it or give another --checkpoint");
+      }
+      replay = std::make_shared<const EvaluationLog>(saved->log);
+      result.resumed = true;
     }
-    state = *saved;
-    *log = saved->log;
-    result.resumed = true;
-  } else {
-    try {
-      const pagmo::population initial(problem, logging, o.population, generation_seed(o.seed, 0));
-      state.population_x = initial.get_x();
-      for (const pagmo::vector_double& f : initial.get_f()) state.population_f.push_back(f[0]);
-    } catch (const TuneInterrupted&) {
-      result.interrupted = true;
-      return result;
-    }
-    state.log = *log;
-    if (!o.checkpoint.empty()) write_checkpoint(o.checkpoint, state);
   }
-  auto report = [&] {
-    if (o.progress && !log->f.empty()) {
-      o.progress({log->f.size(), o.budget, log->f[best_of(*log)], state.generation});
+  auto log = std::make_shared<EvaluationLog>();
+  const pagmo::bfe logging{LoggingBfe(bfe, log, replay)};
+  const std::size_t replayed = replay ? replay->f.size() : 0;
+  pagmo::algorithm algo = make_algorithm(o.algorithm, o.population, generation_seed(o.seed, 1), logging);
+
+  auto save = [&](std::size_t generation, const pagmo::population& pop) {
+    // Only what this run evaluated is new; a replayed generation is already in the file.
+    if (!o.checkpoint.empty() && log->f.size() > replayed) {
+      write_checkpoint(o.checkpoint, snapshot(o.identity, generation, pop, *log));
     }
   };
-  report();
+  auto report = [&](std::size_t generation) {
+    if (o.progress && !log->f.empty() && log->f.size() >= replayed) {
+      o.progress({log->f.size(), o.budget, log->f[best_of(*log)], generation});
+    }
+  };
+  auto stopped = [&] { return o.stop != nullptr && o.stop->load(); };
 
-  while (log->f.size() + o.population <= o.budget) {
-    if (o.stop != nullptr && o.stop->load()) {
-      result.interrupted = true;
-      break;
+  std::size_t generation = 0;
+  try {
+    pagmo::population pop(problem, logging, o.population, generation_seed(o.seed, 0));
+    save(0, pop);
+    report(0);
+    while (log->f.size() + o.population <= o.budget) {
+      if (stopped()) {
+        result.interrupted = true;
+        break;
+      }
+      pop = algo.evolve(pop);
+      ++generation;
+      save(generation, pop);
+      report(generation);
     }
-    const std::size_t g = state.generation + 1;
-    try {
-      pagmo::algorithm algo = one_generation(o.algorithm, o.population, generation_seed(o.seed, g), logging);
-      const pagmo::population evolved = algo.evolve(rebuild(problem, state, generation_seed(o.seed, g)));
-      state.population_x = evolved.get_x();
-      state.population_f.clear();
-      for (const pagmo::vector_double& f : evolved.get_f()) state.population_f.push_back(f[0]);
-    } catch (const TuneInterrupted&) {
-      result.interrupted = true;  // the generation is abandoned; the last checkpoint stays
-      break;
-    }
-    state.generation = g;
-    state.log = *log;
-    if (!o.checkpoint.empty()) write_checkpoint(o.checkpoint, state);
-    report();
+  } catch (const TuneInterrupted&) {
+    result.interrupted = true;  // the generation is abandoned; the last checkpoint stays
   }
-  result.generations = state.generation;
+  result.generations = generation;
   result.log = *log;
   if (!result.log.f.empty()) result.best_index = best_of(result.log);
   return result;

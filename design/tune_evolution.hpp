@@ -1,9 +1,10 @@
 #pragma once
 // The search loop of `stance-design tune`, for any single-objective pagmo problem (the CoP
 // tune, or a planted test problem through the very same path): a library algorithm
-// (pagmo 2.18's batch-evaluating pso_gen or gaco) evolves the population one generation at a
-// time, every batch going through the given bfe; each generation's algorithm is seeded from
-// (seed, generation), and after each generation the checkpoint is written. Stops before a
+// (pagmo 2.18's batch-evaluating pso_gen or gaco, memory on) evolves the population one
+// generation at a time, every batch going through the given bfe. The algorithm and the
+// initial population are seeded from --seed; after each generation the checkpoint (population
+// and every evaluation so far) is written, and a resumed run replays it. Stops before a
 // generation would exceed the evaluation budget.
 #include <atomic>
 #include <cstddef>
