@@ -21,3 +21,10 @@ endif()
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE stance_sim stance_config benchmark::benchmark stance_warnings)
 target_compile_definitions(bench_sim PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# stance-design tune: one evaluation of cop_S1's full set, and evaluations/s with 1 and 2 threads.
+if(TARGET stance_design)
+  add_executable(bench_design bench_design.cpp)
+  target_link_libraries(bench_design PRIVATE stance_design benchmark::benchmark stance_warnings)
+  target_compile_definitions(bench_design PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -44,8 +44,10 @@ TEST(TuneGrid, TunerIsNoWorseThanACoarseGridOnTheTwoGainSubProblem) {
   const EvolutionResult r = evolve(problem, bfe, o);
   const double tuned = r.log.f[r.best_index];
   EXPECT_LE(tuned, grid_best * 1.01) << "tuner " << tuned << " vs grid " << grid_best;
-  std::printf("grid best %.4f mm over %d points; tuner %.4f mm in %zu evaluations\n", grid_best,
-              kSteps * kSteps, tuned, r.log.f.size());
+  const auto grid_at = static_cast<std::size_t>(std::min_element(grid.begin(), grid.end()) - grid.begin());
+  std::printf("grid best %.4f mm at ml.kp %.4g ml.ki %.4g over %d points; tuner %.4f mm at %.4g %.4g in %zu evaluations\n",
+              grid_best, dvs[2 * grid_at], dvs[2 * grid_at + 1], kSteps * kSteps, tuned,
+              r.log.x[r.best_index][0], r.log.x[r.best_index][1], r.log.f.size());
 }
 
 }  // namespace
