@@ -1,5 +1,5 @@
 stance_add_test(test_design
-  SOURCES test_problem_file.cpp test_tune_evolution.cpp
+  SOURCES test_problem_file.cpp test_tune_evolution.cpp test_cop_objective.cpp
   LIBS stance_design
   LABELS unit)
 
