@@ -19,6 +19,12 @@ target_link_libraries(stance_design PUBLIC
 add_executable(stance-design main.cpp)
 target_link_libraries(stance-design PRIVATE stance_design stance_warnings)
 
+# `mpirun -np N stance-design tune`: the MPI batch evaluator of design/mpi/ (main.cpp's hooks).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/CMakeLists.txt)
+  target_link_libraries(stance-design PRIVATE stance_design_mpi)
+  target_compile_definitions(stance-design PRIVATE STANCE_DESIGN_MPI)
+endif()
+
 foreach(sub identify mpi)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})

@@ -8,9 +8,20 @@
 
 #include "design/command_context.hpp"
 #include "design/tune_command.hpp"
+#ifdef STANCE_DESIGN_MPI
+#include "design/mpi/mpi_bfe.hpp"
+#include "design/mpi/mpi_session.hpp"
+#endif
 
 int main(int argc, char** argv) {
   using namespace stance;
+#ifdef STANCE_DESIGN_MPI
+  // Before any thread starts (MpiSession's contract); a no-op without mpirun.
+  design::MpiSession mpi(argc, argv);
+  design::set_mpi_hooks({[&mpi] { return mpi.size(); }, [&mpi] { return !mpi.is_root(); },
+                         [] { return pagmo::bfe(design::MpiBfe{}); },
+                         [](const pagmo::problem& p) { design::MpiBfe::serve(p); }});
+#endif
   CLI::App cli{"stance-design: identify a subject's model and tune its controller in simulation"};
   cli.require_subcommand(1);
   design::CommandContext context;

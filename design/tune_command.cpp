@@ -19,9 +19,9 @@ namespace stance::design {
 
 namespace {
 
-BfeFactory& mpi_factory() {
-  static BfeFactory f;
-  return f;
+MpiHooks& mpi_hooks() {
+  static MpiHooks hooks;
+  return hooks;
 }
 
 std::atomic<bool> g_stop{false};
@@ -77,7 +77,7 @@ std::string convergence_csv(const std::vector<SearchedParameter>& params, const 
 
 }  // namespace
 
-void set_mpi_bfe_factory(BfeFactory factory) { mpi_factory() = std::move(factory); }
+void set_mpi_hooks(MpiHooks hooks) { mpi_hooks() = std::move(hooks); }
 
 PreparedTune prepare_tune(const TuneCommandOptions& o) {
   TuneProblem problem = load_tune_problem(o.problem_file);
@@ -118,6 +118,14 @@ PreparedTune prepare_tune(const TuneCommandOptions& o) {
 }
 
 int run_tune_command(const TuneCommandOptions& o, const std::string& command_line) {
+  const MpiHooks& hooks = mpi_hooks();
+  const bool mpi_available = hooks.ranks && hooks.is_worker && hooks.rank0_bfe && hooks.serve;
+  const bool use_mpi = o.bfe == "mpi" || (o.bfe == "auto" && mpi_available && hooks.ranks() > 1);
+  if (use_mpi && !mpi_available) {
+    std::fprintf(stderr, "tune refused: --bfe mpi, but this stance-design was built without design/mpi\n");
+    return 2;
+  }
+  const bool worker = use_mpi && hooks.is_worker();
   PreparedTune tune;
   try {
     tune = prepare_tune(o);
@@ -128,16 +136,16 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
     std::fprintf(stderr, "tune refused; nothing was written: %s\n", e.what());
     return 2;
   }
+  if (worker) {
+    hooks.serve(tune.problem);  // evaluates rank 0's shares until released; writes nothing
+    return 0;
+  }
   const TuneProblem& problem = tune.context->problem;
 
   g_stop.store(false);
   pagmo::bfe bfe;
-  if (o.bfe == "mpi") {
-    if (!mpi_factory()) {
-      std::fprintf(stderr, "tune refused: --bfe mpi, but this stance-design has no MPI evaluator\n");
-      return 2;
-    }
-    bfe = mpi_factory()(&g_stop);
+  if (use_mpi) {
+    bfe = hooks.rank0_bfe();
   } else {
     bfe = pagmo::bfe(ThreadPoolBfe(o.threads, &g_stop));
   }
@@ -257,8 +265,8 @@ void register_tune_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--checkpoint", o->checkpoint, "Checkpoint file: written every generation, resumed from if present");
   cmd->add_option("--convergence", o->convergence, "CSV of every evaluation: parameters, objective, feasible");
   cmd->add_option("--threads", o->threads, "Evaluation threads (0: every hardware thread)")->capture_default_str();
-  cmd->add_option("--bfe", o->bfe, "Batch evaluator: thread, or mpi under mpirun")
-      ->check(CLI::IsMember({"thread", "mpi"}))->capture_default_str();
+  cmd->add_option("--bfe", o->bfe, "Batch evaluator: auto (mpi under mpirun with >1 rank, else thread), thread, mpi")
+      ->check(CLI::IsMember({"auto", "thread", "mpi"}))->capture_default_str();
   cmd->add_option("--limits", o->limits_file, "Site limits file");
   cmd->callback([o, budget, cmd, &context] {
     if (cmd->count("--budget") > 0) o->budget = *budget;

@@ -33,7 +33,7 @@ struct TuneCommandOptions {
   std::string checkpoint;
   std::string convergence;
   std::size_t threads = 0;  // 0 = every hardware thread
-  std::string bfe = "thread";
+  std::string bfe = "auto";  // auto: mpi under mpirun with more than one rank, else thread
   std::string limits_file;
 };
 
@@ -50,9 +50,17 @@ struct PreparedTune {
 // std::runtime_error (the subject cannot stand at baseline on the set).
 PreparedTune prepare_tune(const TuneCommandOptions& options);
 
-// The MPI evaluator's factory; design/mpi/ sets it when built (`--bfe mpi`).
-using BfeFactory = std::function<pagmo::bfe(const std::atomic<bool>* stop)>;
-void set_mpi_bfe_factory(BfeFactory factory);
+// How an MPI run plugs in (main.cpp sets these when design/mpi/ is built): every rank parses
+// the same command line and builds the same problem with prepare_tune; rank 0 evolves with
+// rank0_bfe (design/mpi's MpiBfe), every other rank calls serve(problem) (MpiBfe::serve)
+// until rank 0 releases it, and writes nothing.
+struct MpiHooks {
+  std::function<int()> ranks;                       // processes in the run (1 without mpirun)
+  std::function<bool()> is_worker;                  // this process is a rank > 0
+  std::function<pagmo::bfe()> rank0_bfe;            // the batch evaluator over the ranks
+  std::function<void(const pagmo::problem&)> serve; // a worker's evaluation loop
+};
+void set_mpi_hooks(MpiHooks hooks);
 
 int run_tune_command(const TuneCommandOptions& options, const std::string& command_line);
 
