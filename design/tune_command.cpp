@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <sstream>
 
 #include "config/load.hpp"
@@ -126,6 +127,19 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
     return 2;
   }
   const bool worker = use_mpi && hooks.is_worker();
+  const std::filesystem::path out_dir = std::filesystem::absolute(o.out).parent_path();
+  if (!worker && !std::filesystem::is_directory(out_dir)) {
+    std::fprintf(stderr, "tune refused; nothing was written: --out %s: directory %s does not exist\n",
+                 o.out.c_str(), out_dir.string().c_str());
+    return 2;
+  }
+  // From here a SIGINT stops the search at the next evaluation (the baseline run finishes).
+  g_stop.store(false);
+  auto previous = std::signal(SIGINT, on_sigint);
+  struct RestoreSignal {
+    void (*handler)(int);
+    ~RestoreSignal() { std::signal(SIGINT, handler); }
+  } restore{previous};
   PreparedTune tune;
   try {
     tune = prepare_tune(o);
@@ -142,7 +156,6 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
   }
   const TuneProblem& problem = tune.context->problem;
 
-  g_stop.store(false);
   pagmo::bfe bfe;
   if (use_mpi) {
     bfe = hooks.rank0_bfe();
@@ -177,16 +190,13 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
     std::fflush(stderr);
   };
 
-  auto previous = std::signal(SIGINT, on_sigint);
   EvolutionResult result;
   try {
     result = evolve(tune.problem, bfe, eo);
   } catch (const std::runtime_error& e) {
-    std::signal(SIGINT, previous);
     std::fprintf(stderr, "tune refused; nothing was written: %s\n", e.what());
     return 2;
   }
-  std::signal(SIGINT, previous);
   if (tty) std::fprintf(stderr, "\n");
   if (result.interrupted) {
     std::fprintf(stderr,

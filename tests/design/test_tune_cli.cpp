@@ -82,6 +82,11 @@ TEST(TuneCli, BadInputIsRefusedWithExitCode2AndNothingWritten) {
   expect_refused("unknown_posture",
                  test::small_problem().replace(test::small_problem().find("[\"erect\"]"), 9, "[\"squat\"]"),
                  "", "\"squat\": is not a posture of subject S1");
+  {
+    const Result r = run(tune_args(write_text("nodir.toml", small_problem()), "/nonexistent-dir/out.toml"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("directory /nonexistent-dir does not exist"), std::string::npos) << r.output;
+  }
   expect_refused("empty_file", "", "", "parameters = (missing): required table");
   const auto out = temp_path("missing_out.toml");
   const Result missing = run(tune_args(temp_path("no_such_problem.toml"), out));
