@@ -164,7 +164,7 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
   }
 
   const bool tty = isatty(fileno(stderr)) != 0;
-  const auto start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
   std::size_t first_evaluations = 0;
   bool first_report = true;
   EvolutionOptions eo;
@@ -176,8 +176,10 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
   eo.identity = tune.identity;
   eo.stop = &g_stop;
   eo.progress = [&](const EvolutionProgress& p) {
-    if (first_report) {  // a resumed run's rate counts only what this run evaluated
+    if (first_report) {  // the rate counts from the first generation (the baseline run and a
+      // resumed run's replay are not evaluations of this run's search)
       first_evaluations = p.evaluations;
+      start = std::chrono::steady_clock::now();
       first_report = false;
     }
     if (!tty) return;
