@@ -21,3 +21,10 @@ endif()
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE stance_sim stance_config benchmark::benchmark stance_warnings)
 target_compile_definitions(bench_sim PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Batch evaluation through the MPI batch evaluator (design/mpi/): launch under mpirun with 1, 2
+# and 4 ranks to compare (the source says how).
+if(TARGET stance_design_mpi)
+  add_executable(bench_mpi bench_mpi.cpp)
+  target_link_libraries(bench_mpi PRIVATE stance_design_mpi benchmark::benchmark stance_warnings)
+endif()
