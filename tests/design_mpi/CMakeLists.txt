@@ -17,15 +17,19 @@ endif()
 set(mpi_test_environment "OMPI_MCA_btl_vader_single_copy_mechanism=none")
 set(mpi_work_dir "${CMAKE_CURRENT_BINARY_DIR}/runs")
 
-# Same seed, same champion, byte for byte: no mpirun vs mpirun -np 2 and -np 3 (CI's).
-foreach(np 2 3)
-  add_test(NAME design_mpi.same_champion_as_one_process_np${np}
+# Same seed, same champion, byte for byte: no mpirun vs mpirun -np 2 and -np 3 (CI's); and
+# three islands calling MpiBfe from their own threads at once.
+function(mpi_same_result_test name np probe_args)
+  add_test(NAME design_mpi.${name}
     COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:mpi_bfe_probe> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-            -DNP=${np} -DWORK_DIR=${mpi_work_dir}
+            -DNP=${np} -DWORK_DIR=${mpi_work_dir}/${name} "-DPROBE_ARGS=${probe_args}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/same_result_across_ranks.cmake)
-  set_tests_properties(design_mpi.same_champion_as_one_process_np${np} PROPERTIES
+  set_tests_properties(design_mpi.${name} PROPERTIES
     LABELS mpi TIMEOUT 180 PROCESSORS 2 ENVIRONMENT "${mpi_test_environment}")
-endforeach()
+endfunction()
+mpi_same_result_test(same_champion_as_one_process_np2 2 "")
+mpi_same_result_test(same_champion_as_one_process_np3 3 "")
+mpi_same_result_test(same_island_champions_as_one_process_np3 3 "--islands 3")
 
 # Failures on workers reach rank 0 and end the job non-zero, within the TIMEOUT.
 function(mpi_failure_test name np probe_args expect)

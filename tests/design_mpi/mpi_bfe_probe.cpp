@@ -1,18 +1,22 @@
 // A small tune through MpiBfe, for the ctests that run it under mpirun with 1, 2 and 3 ranks
 // and without mpirun, and compare (issue 12 §3: same seed, same result, whatever the ranks).
 //
-//   mpi_bfe_probe --out FILE [--seed N] [--fail-on-rank R] [--worker-dimension N]
-//                 [--worker-quits]
+//   mpi_bfe_probe --out FILE [--seed N] [--islands N] [--fail-on-rank R]
+//                 [--worker-dimension N] [--worker-quits]
 //
 // Rank 0 evolves pso_gen (a batch-evaluating pagmo algorithm) with pagmo::bfe{MpiBfe{}} on
 // the planted problem, writes the champion, its fitness and the fitness evaluations as exact
 // hexadecimal floats to FILE (through a temporary file, renamed), and checks one batch of 37
 // random decision vectors (not a multiple of 2 or 3 ranks) against a serial evaluation, bit
-// for bit. Workers serve and print how many decision vectors they evaluated.
+// for bit. With --islands N it evolves N islands of a pagmo archipelago at once instead, each
+// calling MpiBfe from its own thread (no migration: each island's result is determined), and
+// writes every island's champion. Workers serve and print how many decision vectors they
+// evaluated.
 // Test-only options: --fail-on-rank makes the problem throw on that rank; --worker-dimension
 // gives the workers a problem of another dimension; --worker-quits makes them end without
 // serving. Exit codes: 0 done, 1 the batch check failed, 3 an error (printed with the rank).
 #include <pagmo/algorithms/pso_gen.hpp>
+#include <pagmo/archipelago.hpp>
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
@@ -25,6 +29,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "design/mpi/mpi_bfe.hpp"
 #include "design/mpi/mpi_session.hpp"
@@ -39,6 +44,7 @@ using stance::design::testing::PlantedProblem;
 struct Options {
   std::string out;
   unsigned seed = 12;
+  std::size_t islands = 0;
   int fail_on_rank = -1;
   std::size_t worker_dimension = 4;
   bool worker_quits = false;
@@ -58,6 +64,8 @@ Options parse(int argc, char** argv) {
       options.out = value();
     } else if (arg == "--seed") {
       options.seed = static_cast<unsigned>(std::stoul(value()));
+    } else if (arg == "--islands") {
+      options.islands = std::stoul(value());
     } else if (arg == "--fail-on-rank") {
       options.fail_on_rank = std::stoi(value());
     } else if (arg == "--worker-dimension") {
@@ -96,18 +104,20 @@ bool batch_matches_serial(const pagmo::problem& problem, unsigned seed) {
   return true;
 }
 
-void write_champion(const std::string& path, const pagmo::population& population) {
+void write_champions(const std::string& path, const std::vector<pagmo::population>& populations) {
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out(temporary, std::ios::trunc);
     char text[64];
-    for (const double x : population.champion_x()) {
-      std::snprintf(text, sizeof text, "%a", x);
-      out << "x " << text << '\n';
+    for (const pagmo::population& population : populations) {
+      for (const double x : population.champion_x()) {
+        std::snprintf(text, sizeof text, "%a", x);
+        out << "x " << text << '\n';
+      }
+      std::snprintf(text, sizeof text, "%a", population.champion_f()[0]);
+      out << "f " << text << '\n';
+      out << "fevals " << population.get_problem().get_fevals() << '\n';
     }
-    std::snprintf(text, sizeof text, "%a", population.champion_f()[0]);
-    out << "f " << text << '\n';
-    out << "fevals " << population.get_problem().get_fevals() << '\n';
     if (!out) {
       throw std::runtime_error("cannot write " + temporary);
     }
@@ -131,12 +141,29 @@ int run(const MpiSession& mpi, const Options& options) {
     return 1;
   }
   const pagmo::bfe evaluator{MpiBfe{}};
-  pagmo::population population{problem, evaluator, 24, options.seed};
-  pagmo::pso_gen algorithm(60, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, options.seed);
-  algorithm.set_bfe(evaluator);
-  population = algorithm.evolve(population);
-  write_champion(options.out, population);
-  std::printf("rank 0 of %d: champion f = %a\n", mpi.size(), population.champion_f()[0]);
+  const auto algorithm = [&](unsigned seed) {
+    pagmo::pso_gen pso(60, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed);
+    pso.set_bfe(evaluator);
+    return pso;
+  };
+  std::vector<pagmo::population> results;
+  if (options.islands == 0) {
+    const pagmo::population start{problem, evaluator, 24, options.seed};
+    results.push_back(algorithm(options.seed).evolve(start));
+  } else {
+    pagmo::archipelago archipelago;
+    for (unsigned i = 0; i < options.islands; ++i) {
+      const pagmo::population start{problem, evaluator, 24, options.seed + i};
+      archipelago.push_back(pagmo::island{algorithm(options.seed + i), start});
+    }
+    archipelago.evolve();
+    archipelago.wait_check();  // rethrows an island's MpiEvaluationError
+    for (const pagmo::island& island : archipelago) {
+      results.push_back(island.get_population());
+    }
+  }
+  write_champions(options.out, results);
+  std::printf("rank 0 of %d: first champion f = %a\n", mpi.size(), results[0].champion_f()[0]);
   return 0;
 }
 

@@ -1,12 +1,13 @@
 # ctest driver (cmake -P): the probe's tune gives the same champion, byte for byte, without
 # mpirun and under `mpirun -np NP`, and every worker rank evaluated a share (issue 12 §3).
-#   -DPROBE=path -DMPIEXEC=path -DNP=n -DWORK_DIR=dir
+#   -DPROBE=path -DMPIEXEC=path -DNP=n -DWORK_DIR=dir [-DPROBE_ARGS="--islands 3"]
 foreach(var PROBE MPIEXEC NP WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "same_result_across_ranks.cmake needs -D${var}=...")
   endif()
 endforeach()
 file(MAKE_DIRECTORY "${WORK_DIR}")
+separate_arguments(args UNIX_COMMAND "${PROBE_ARGS}")
 set(serial "${WORK_DIR}/serial_np${NP}.txt")
 set(parallel "${WORK_DIR}/mpirun_np${NP}.txt")
 file(REMOVE "${serial}" "${parallel}")
@@ -15,7 +16,7 @@ file(REMOVE "${serial}" "${parallel}")
 # The launcher's variables are cleared in case ctest itself runs under mpirun.
 execute_process(
   COMMAND ${CMAKE_COMMAND} -E env --unset=OMPI_COMM_WORLD_SIZE --unset=PMIX_RANK
-          "${PROBE}" --out "${serial}" --seed 12
+          "${PROBE}" --out "${serial}" --seed 12 ${args}
   RESULT_VARIABLE serial_result OUTPUT_VARIABLE serial_out ERROR_VARIABLE serial_err
   TIMEOUT 60)
 if(NOT serial_result EQUAL 0)
@@ -24,7 +25,7 @@ endif()
 
 execute_process(
   COMMAND "${MPIEXEC}" --allow-run-as-root --oversubscribe -np ${NP}
-          "${PROBE}" --out "${parallel}" --seed 12
+          "${PROBE}" --out "${parallel}" --seed 12 ${args}
   RESULT_VARIABLE mpi_result OUTPUT_VARIABLE mpi_out ERROR_VARIABLE mpi_err
   TIMEOUT 90)
 if(NOT mpi_result EQUAL 0)
