@@ -71,9 +71,6 @@ pagmo::vector_double MpiBfe::operator()(const pagmo::problem& problem,
                            std::to_string(session->rank()) + " calls MpiBfe::serve");
   }
   const bool distributed = session != nullptr && session->active() && session->size() > 1;
-  if (distributed && session->workers_stopped()) {
-    throw std::logic_error("MpiBfe: the workers were already stopped (MpiSession::stop_workers)");
-  }
   pagmo::vector_double fitnesses(count * nf);
   if (count == 0) {
     return fitnesses;
@@ -82,6 +79,10 @@ pagmo::vector_double MpiBfe::operator()(const pagmo::problem& problem,
   std::unique_lock<std::mutex> exchange(mpi_wire::exchange_mutex(), std::defer_lock);
   if (distributed) {
     exchange.lock();
+    if (session->workers_stopped()) {
+      throw std::logic_error(
+          "MpiBfe: the workers were already stopped (MpiSession::stop_workers)");
+    }
   }
 
   // Send every worker its share before evaluating ours: a message larger than MPI's eager
