@@ -11,8 +11,9 @@
 //   mpirun --allow-run-as-root --oversubscribe -np 4 build/bench/bench_mpi
 // (--allow-run-as-root only as root; --oversubscribe when there are fewer cores than ranks;
 // in containers also OMPI_MCA_btl_vader_single_copy_mechanism=none, which MpiSession sets
-// when unset.) items_per_second is fitness evaluations per second; with more ranks than cores
-// it cannot rise further, and the ratio to BM_OneEvaluation's rate is the speed-up.
+// when unset.) items_per_second is fitness evaluations per wall-clock second, in both
+// benchmarks; BM_MpiBatch's over BM_OneEvaluation's is the speed-up, which cannot pass the
+// number of free cores. BM_MpiBatch's CPU column is rank 0's own time: its share plus waiting.
 #include <benchmark/benchmark.h>
 #include <pagmo/bfe.hpp>
 #include <pagmo/problem.hpp>
@@ -68,7 +69,7 @@ void BM_OneEvaluation(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_OneEvaluation)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OneEvaluation)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One batch of range(0) decision vectors, as pso_gen or sga hand MpiBfe a population.
 void BM_MpiBatch(benchmark::State& state) {
