@@ -1,6 +1,7 @@
 #include "design/mpi/mpi_bfe.hpp"
 
 #include <mpi.h>
+#include <pagmo/batch_evaluators/thread_bfe.hpp>
 
 #include <algorithm>
 #include <climits>
@@ -157,6 +158,13 @@ std::string MpiBfe::get_extra_info() const {
   const MpiSession* session = MpiSession::current();
   const int ranks = session != nullptr && session->active() ? session->size() : 1;
   return "\tRanks: " + std::to_string(ranks) + (ranks > 1 ? "" : " (evaluates serially)") + "\n";
+}
+
+pagmo::bfe batch_evaluator_for(const MpiSession& session) {
+  if (session.active() && session.size() > 1) {
+    return pagmo::bfe{MpiBfe{}};
+  }
+  return pagmo::bfe{pagmo::thread_bfe{}};
 }
 
 std::size_t MpiBfe::serve(const pagmo::problem& problem) {

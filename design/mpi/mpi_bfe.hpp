@@ -65,6 +65,13 @@ class MpiBfe {
   void serialize(Archive& /*archive*/, unsigned /*version*/) {}
 };
 
+class MpiSession;
+
+// The evaluator `stance-design tune` uses on rank 0 (issue 12 §3): MpiBfe when the run has
+// more than one rank, pagmo's thread bfe on every core otherwise. Both place each fitness by
+// its decision vector's index, so either gives the serial result.
+[[nodiscard]] pagmo::bfe batch_evaluator_for(const MpiSession& session);
+
 }  // namespace stance::design
 
 PAGMO_S11N_BFE_EXPORT_KEY(stance::design::MpiBfe)

@@ -4,12 +4,14 @@
 //   mpi_bfe_probe --out FILE [--seed N] [--islands N] [--fail-on-rank R]
 //                 [--worker-dimension N] [--worker-quits]
 //
-// Rank 0 evolves pso_gen (a batch-evaluating pagmo algorithm) with pagmo::bfe{MpiBfe{}} on
-// the planted problem, writes the champion, its fitness and the fitness evaluations as exact
-// hexadecimal floats to FILE (through a temporary file, renamed), and checks one batch of 37
-// random decision vectors (not a multiple of 2 or 3 ranks) against a serial evaluation, bit
-// for bit. With --islands N it evolves N islands of a pagmo archipelago at once instead, each
-// calling MpiBfe from its own thread (no migration: each island's result is determined), and
+// Rank 0 evolves pso_gen (a batch-evaluating pagmo algorithm) on the planted problem with
+// batch_evaluator_for(session), as stance-design tune does: MpiBfe with more than one rank,
+// pagmo's thread_bfe in one process (the reference the ctests compare with). It writes the
+// champion, its fitness and the fitness evaluations as exact hexadecimal floats to FILE
+// (through a temporary file, renamed), and first checks one batch of 37 random decision vectors
+// (not a multiple of 2 or 3 ranks) through MpiBfe against a serial evaluation, bit for bit.
+// With --islands N it evolves N islands of a pagmo archipelago at once instead, each calling
+// the evaluator from its own thread (no migration: each island's result is determined), and
 // writes every island's champion. Workers serve and print how many decision vectors they
 // evaluated.
 // Test-only options: --fail-on-rank makes the problem throw on that rank; --worker-dimension
@@ -140,7 +142,11 @@ int run(const MpiSession& mpi, const Options& options) {
   if (!batch_matches_serial(problem, options.seed)) {
     return 1;
   }
-  const pagmo::bfe evaluator{MpiBfe{}};
+  const pagmo::bfe evaluator = stance::design::batch_evaluator_for(mpi);
+  if (mpi.size() > 1 && !evaluator.is<MpiBfe>()) {
+    throw std::logic_error("batch_evaluator_for gave " + evaluator.get_name() + " with " +
+                           std::to_string(mpi.size()) + " ranks");
+  }
   const auto algorithm = [&](unsigned seed) {
     pagmo::pso_gen pso(60, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed);
     pso.set_bfe(evaluator);

@@ -87,6 +87,8 @@ TEST(MpiSession, WithoutALauncherMpiIsLeftAloneAndTheProcessIsRankZeroOfOne) {
   EXPECT_THROW(MpiBfe::serve(problem), std::logic_error);  // no workers to be
   session.stop_workers();                                  // none to stop: a no-op
   EXPECT_NE(MpiBfe{}.get_extra_info().find("Ranks: 1"), std::string::npos);
+  // One process: the thread bfe on every core, issue 12 §3's default.
+  EXPECT_TRUE(stance::design::batch_evaluator_for(session).is<pagmo::thread_bfe>());
 }
 
 TEST(MpiBfe, SerialBatchEqualsOneByOneEvaluationBitForBitAndKeepsTheCallersCounter) {
