@@ -28,3 +28,10 @@ if(TARGET stance_design)
   target_link_libraries(bench_design PRIVATE stance_design benchmark::benchmark stance_warnings)
   target_compile_definitions(bench_design PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Batch evaluation through the MPI batch evaluator (design/mpi/): launch under mpirun with 1, 2
+# and 4 ranks to compare (the source says how).
+if(TARGET stance_design_mpi)
+  add_executable(bench_mpi bench_mpi.cpp)
+  target_link_libraries(bench_mpi PRIVATE stance_design_mpi benchmark::benchmark stance_warnings)
+endif()
