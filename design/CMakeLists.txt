@@ -7,6 +7,7 @@ add_library(stance_design STATIC
   cop_objective.cpp
   file_digest.cpp
   problem_file.cpp
+  provenance_text.cpp
   tune_bfe.cpp
   tune_checkpoint.cpp
   tune_command.cpp
@@ -25,7 +26,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/CMakeLists.txt)
   target_compile_definitions(stance-design PRIVATE STANCE_DESIGN_MPI)
 endif()
 
-foreach(sub identify mpi)
+foreach(sub identify mpi calibrate)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "design/calibrate/calibrate_command.hpp"
 #include "design/command_context.hpp"
 #include "design/tune_command.hpp"
 #ifdef STANCE_DESIGN_MPI
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     context.command_line += argv[i];
   }
   design::register_tune_command(cli, context);
+  design::register_calibrate_command(cli, context);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -13,6 +13,7 @@
 #include "config/load.hpp"
 #include "config/write_profile.hpp"
 #include "design/file_digest.hpp"
+#include "design/provenance_text.hpp"
 #include "design/tune_checkpoint.hpp"
 #include "design/tune_evolution.hpp"
 
@@ -28,26 +29,7 @@ MpiHooks& mpi_hooks() {
 std::atomic<bool> g_stop{false};
 extern "C" void on_sigint(int) { g_stop.store(true); }
 
-std::string toml_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') { out += "\\n"; continue; }
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string number_text(double v) { return fmt::format("{}", v); }  // shortest round-trip
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 std::string duration_text(double s) {
   if (!(s >= 0) || s > 1e7) return "?";
@@ -247,7 +229,7 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
   add("seed", std::to_string(o.seed));
   add("budget", std::to_string(problem.algorithm.budget));
   add("evaluations", std::to_string(evaluations));
-  add("date", toml_string(utc_now()));
+  add("date", toml_string(utc_now_iso8601()));
   add("command_line", toml_string(command_line));
   config::write_profile(base, overrides, prov, o.out);
 
