@@ -133,11 +133,23 @@ TEST(ModelKeys, DescribePrintsTheArmModelAndStrengthScales) {
 }
 
 TEST(ModelKeys, ShippedProfilesLoadWithTheDefaultModel) {
+  // S2's GS carries the baseline calibration of issue 12 §4 (S2.toml's header); every other
+  // muscle of both subjects has seed 000 Table I's strength.
   for (const char* name : {"S1", "S2"}) {
     const Profile p = load_profile_by_name(name);
     EXPECT_EQ(p.upper_extremity, UpperExtremityModel{}) << name;
-    for (const Muscle& m : p.muscles) EXPECT_EQ(m.strength_scale, 1.0) << name << " " << m.name;
+    for (const Muscle& m : p.muscles) {
+      const bool calibrated = std::string(name) == "S2" && (m.name == "r_gs" || m.name == "l_gs");
+      EXPECT_EQ(m.strength_scale, calibrated ? 0.7 : 1.0) << name << " " << m.name;
+    }
   }
+  const Profile s2 = load_profile_by_name("S2");
+  ASSERT_TRUE(s2.provenance.has_value());
+  bool names_groups = false;
+  for (const auto& [key, value] : s2.provenance->entries) {
+    if (key == "calibrated_groups") names_groups = value.find("gs") != std::string::npos;
+  }
+  EXPECT_TRUE(names_groups);
 }
 
 // --- config/model_bounds.toml itself ---------------------------------------------------------

@@ -61,6 +61,13 @@ TEST(BaselineCalibration, GroupScaleTouchesOnlyThatGroupOnBothSides) {
   EXPECT_THROW(group_of("gs"), std::invalid_argument);
 }
 
+TEST(BaselineCalibration, TheShippedS2StandsInEveryPostureOnItsBaseline) {
+  // What the calibration froze into S2.toml (GS x 0.7) still holds.
+  const auto r = check_baseline_standing(load("S2"), {}, quick());
+  ASSERT_EQ(r.size(), 4u);
+  for (const PostureStanding& p : r) EXPECT_TRUE(p.passed) << p.posture << ": " << p.why;
+}
+
 TEST(BaselineCalibration, AProfileThatAlreadyStandsIsLeftAlone) {
   CalibrationOptions o;
   o.standing = quick();
