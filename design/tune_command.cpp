@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "config/load.hpp"
+#include "config/model_bounds.hpp"
 #include "config/write_profile.hpp"
 #include "design/file_digest.hpp"
 #include "design/provenance_text.hpp"
@@ -82,7 +83,14 @@ PreparedTune prepare_tune(const TuneCommandOptions& o) {
     }
     problem.algorithm.budget = *o.budget;
   }
-  const config::Profile profile = config::load_profile_by_name(o.subject, o.limits_file);
+  config::Profile profile = config::load_profile_by_name(o.subject, o.limits_file);
+  if (o.arms != "profile") {
+    const config::ModelBounds bounds = config::load_model_bounds(
+        config::resolve_model_bounds_path(config::resolve_profile_path(o.subject)));
+    if (o.arms == "stiffest") profile.upper_extremity = bounds.stiffest_upper_extremity();
+    else if (o.arms == "compliant") profile.upper_extremity = bounds.most_compliant_upper_extremity();
+    else throw std::invalid_argument("--arms " + o.arms + ": must be profile, stiffest or compliant");
+  }
   check_against_profile(problem, profile);
 
   PreparedTune t;
@@ -93,10 +101,11 @@ PreparedTune prepare_tune(const TuneCommandOptions& o) {
   context->baseline = measure_baseline(profile, problem.set);
   t.context = context;
   t.problem = pagmo::problem(CopTuningProblem(context));
-  t.identity = fmt::format("problem sha256 {}; subject {} (sha256 {}); objective {}; seed {}; {} x {}",
-                           t.problem_sha256, profile.subject.name,
-                           sha256_of_file(profile.source_file), to_string(problem.objective.kind),
-                           o.seed, problem.algorithm.name, problem.algorithm.population);
+  t.identity = fmt::format(
+      "problem sha256 {}; subject {} (sha256 {}); arms {}; objective {}; seed {}; {} x {}",
+      t.problem_sha256, profile.subject.name, sha256_of_file(profile.source_file), o.arms,
+      to_string(problem.objective.kind), o.seed, problem.algorithm.name,
+      problem.algorithm.population);
   return t;
 }
 
@@ -209,6 +218,7 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
   config::ProfileOverrides overrides;
   overrides.gains_ap = tuned.gains_ap;
   overrides.gains_ml = tuned.gains_ml;
+  if (o.arms != "profile") overrides.upper_extremity = base.upper_extremity;
   config::Provenance prov;
   auto add = [&](const std::string& k, const std::string& v) { prov.entries.emplace_back(k, v); };
   std::string searched = "[";
@@ -224,6 +234,7 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
   add("objective_value", number_text(best_f));
   add("ue", number_text(best.ue));
   add("cop_rmsd_mm", number_text(best.cop));
+  add("arms", toml_string(o.arms));
   add("algorithm", toml_string(problem.algorithm.name));
   add("population", std::to_string(problem.algorithm.population));
   add("seed", std::to_string(o.seed));
@@ -262,6 +273,10 @@ void register_tune_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--bfe", o->bfe, "Batch evaluator: auto (mpi under mpirun with >1 rank, else thread), thread, mpi")
       ->check(CLI::IsMember({"auto", "thread", "mpi"}))->capture_default_str();
   cmd->add_option("--limits", o->limits_file, "Site limits file");
+  cmd->add_option("--arms", o->arms,
+                  "The subject's arm model: profile (as the profile has it), or the stiffest or "
+                  "most compliant one config/model_bounds.toml allows; written into the result")
+      ->check(CLI::IsMember({"profile", "stiffest", "compliant"}))->capture_default_str();
   cmd->callback([o, budget, cmd, &context] {
     if (cmd->count("--budget") > 0) o->budget = *budget;
     context.exit_code = run_tune_command(*o, context.command_line);

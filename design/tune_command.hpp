@@ -35,6 +35,11 @@ struct TuneCommandOptions {
   std::size_t threads = 0;  // 0 = every hardware thread
   std::string bfe = "auto";  // auto: mpi under mpirun with more than one rank, else thread
   std::string limits_file;
+  // The subject's arm model during the tune: "profile" (as the profile has it), or the
+  // "stiffest" / "compliant" corner config/model_bounds.toml allows (issue 12 §3: how much
+  // the benefit of CoP feedback depends on how the person uses the walker). Written into the
+  // tuned profile's [upper_extremity] when not "profile".
+  std::string arms = "profile";
 };
 
 // Everything a tune evaluates with, built from the options alone, so every MPI rank can build

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "config/load.hpp"
+#include "config/model_bounds.hpp"
 #include "tune_test_files.hpp"
 
 namespace stance::design {
@@ -145,6 +146,37 @@ TEST(TuneCli, WritesALoadableTunedProfileWithProvenanceAndConvergence) {
   const config::Profile s1 = config::load_profile_by_name("S1");
   EXPECT_EQ(tuned.gains_ap.kp, s1.gains_ap.kp);  // what was not searched stays
   EXPECT_EQ(tuned.gains_ml.kd, s1.gains_ml.kd);
+}
+
+TEST(TuneCli, TheStiffestArmsOfTheModelBoundsAreTunedWithAndWrittenIntoTheResult) {
+  const auto problem = write_text("arms.toml", small_problem());
+  const auto out = temp_path("tuned_stiff.toml");
+  std::filesystem::remove(out);
+  const Result r = run(tune_args(problem, out, "--arms stiffest"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const config::Profile tuned = config::load_profile_by_name(out.string(),
+      std::filesystem::path(STANCE_SOURCE_DIR) / "config/limits.toml");
+  const config::ModelBounds bounds = config::load_model_bounds(
+      std::filesystem::path(STANCE_SOURCE_DIR) / "config/model_bounds.toml");
+  EXPECT_EQ(tuned.upper_extremity, bounds.stiffest_upper_extremity());
+  EXPECT_NE(tuned.upper_extremity, config::UpperExtremityModel{});
+  std::map<std::string, std::string> prov(tuned.provenance->entries.begin(), tuned.provenance->entries.end());
+  EXPECT_EQ(prov["arms"], "\"stiffest\"");
+
+  // The default run writes no arm model: the result keeps the profile's.
+  const auto plain = temp_path("tuned_plain.toml");
+  std::filesystem::remove(plain);
+  ASSERT_EQ(run(tune_args(problem, plain)).exit_code, 0);
+  EXPECT_EQ(config::load_profile_by_name(plain.string(),
+                std::filesystem::path(STANCE_SOURCE_DIR) / "config/limits.toml").upper_extremity,
+            config::UpperExtremityModel{});
+  // The arms were really simulated: the same search on the same set scores otherwise.
+  const config::Profile plain_tuned = config::load_profile_by_name(plain.string(),
+      std::filesystem::path(STANCE_SOURCE_DIR) / "config/limits.toml");
+  std::map<std::string, std::string> plain_prov(plain_tuned.provenance->entries.begin(),
+                                                plain_tuned.provenance->entries.end());
+  EXPECT_NE(prov["objective_value"], plain_prov["objective_value"]);
+  EXPECT_EQ(plain_prov["arms"], "\"profile\"");
 }
 
 TEST(TuneCli, OneOrTwoThreadsGiveTheSameAnswer) {
