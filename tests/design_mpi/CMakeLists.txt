@@ -47,3 +47,13 @@ mpi_failure_test(different_problem_on_a_worker_is_refused 2 "--worker-dimension 
   "rank 1's problem has 3 variables and 1 fitness values, rank 0's 4 and 1")
 mpi_failure_test(worker_that_never_serves_is_reported 3 "--worker-quits"
   "rank 1 is not serving batches")
+
+# stance-design tune itself: a small tune under `mpirun -np 3` (what CI runs) gives the one
+# process answer (issue 12 §3).
+add_test(NAME design_mpi.tune_same_under_mpirun_np3
+  COMMAND ${CMAKE_COMMAND} -DDESIGN=$<TARGET_FILE:stance-design> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+          -DNP=3 -DWORK_DIR=${mpi_work_dir}/tune_np3
+          -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/small_tune_problem.toml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tune_same_under_mpirun.cmake)
+set_tests_properties(design_mpi.tune_same_under_mpirun_np3 PROPERTIES
+  LABELS mpi TIMEOUT 600 PROCESSORS 2 ENVIRONMENT "${mpi_test_environment}")
