@@ -1,22 +1,37 @@
 #include "safety/profile_hash.hpp"
 
 #include <bit>
+#include <cstring>
 #include <string>
 
 namespace stance::safety {
 
 namespace {
 
-class Fnv1a {
+// FNV-1a's step applied to 64-bit words rather than bytes: the loop hashes the profile every
+// tick (ControlLoop's check context), and byte-at-a-time it was ~3 us of a ~6.5 us tick.
+// Each step (h ^ w) * odd is a bijection of h for a fixed word, so a profile that differs from
+// the one at start in any single word always gives a different digest.
+class WordHash {
  public:
+  void u64(std::uint64_t v) {
+    h_ ^= v;
+    h_ *= 0x100000001b3ULL;
+  }
+  // Bytes in 8-byte words, the last one zero-padded (the length is hashed by text()).
   void bytes(const void* data, std::size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) {
-      h_ ^= p[i];
-      h_ *= 0x100000001b3ULL;
+    for (; n >= 8; n -= 8, p += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, p, 8);
+      u64(w);
+    }
+    if (n > 0) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, p, n);
+      u64(w);
     }
   }
-  void u64(std::uint64_t v) { bytes(&v, sizeof v); }
   // Bit pattern, so -0.0 and 0.0 differ and nothing is lost to rounding.
   void real(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void integer(long long v) { u64(static_cast<std::uint64_t>(v)); }
@@ -43,7 +58,7 @@ class Fnv1a {
 }  // namespace
 
 std::uint64_t profile_hash(const config::Profile& p) {
-  Fnv1a h;
+  WordHash h;
   h.text(p.subject.name);
   h.real(p.subject.mass_kg);
   h.real(p.subject.height_m);

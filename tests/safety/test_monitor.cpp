@@ -1,5 +1,8 @@
 // The monitor composes the checks, the policy and the re-check as one tick runs them.
+#include <cmath>
+#include <functional>
 #include <limits>
+#include <vector>
 
 #include "fixtures.hpp"
 #include "safety/monitor.hpp"
@@ -85,6 +88,28 @@ TEST_F(MonitorTest, ProfileChangedAtRunTime) {
   EXPECT_EQ(monitor.demand().action, FaultAction::hold_baseline);
   EXPECT_EQ(monitor.demand().reason,
             "profile_changed: the profile in use differs from the one loaded at start");
+}
+
+// Each edit a reload or overwritten memory could make is seen, down to one byte of a name
+// or the last bit of a number (the digest hashes 64-bit words: a name's tail shares a word).
+TEST_F(MonitorTest, ProfileHashSeesEverySmallEdit) {
+  const std::uint64_t base = profile_hash(profile);
+  EXPECT_EQ(profile_hash(profile), base) << "a pure function of the profile";
+  const std::vector<std::function<void(config::Profile&)>> edits = {
+      [](config::Profile& p) { p.muscles[0].name.back() ^= 1; },
+      [](config::Profile& p) { p.muscles[0].name += "x"; },
+      [](config::Profile& p) { p.subject.name.push_back('\0'); },
+      [](config::Profile& p) { p.muscles.back().p_norm_us += 1; },
+      [](config::Profile& p) { p.gains_ml.ki = std::nextafter(p.gains_ml.ki, 1.0); },
+      [](config::Profile& p) { p.limits.hardware_pw_max_us -= 1; },
+      [](config::Profile& p) { p.postures.back().target_y_mm += 0.5; },
+      [](config::Profile& p) { p.base_of_support_mm.pop_back(); },
+  };
+  for (std::size_t i = 0; i < edits.size(); ++i) {
+    config::Profile edited = profile;
+    edits[i](edited);
+    EXPECT_NE(profile_hash(edited), base) << "edit " << i;
+  }
 }
 
 TEST_F(MonitorTest, LoopOverrunAndWatchdog) {
