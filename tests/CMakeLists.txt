@@ -13,7 +13,7 @@ function(stance_add_test name)
   endif()
 endfunction()
 
-foreach(sub core config control safety states protocol drivers sim app vm scenarios telemetry telemetry_display)
+foreach(sub core config control safety states protocol drivers sim app vm scenarios telemetry telemetry_display design_identify)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()

@@ -1,0 +1,34 @@
+#pragma once
+// 95 % confidence intervals of the fitted parameters and which ones the recording determines.
+// Continuous parameters: from the Jacobian at the optimum, covariance = sigma^2 (J^T J)^-1
+// with sigma^2 = sum of squared residuals / (residuals - parameters) (a pseudo-inverse when
+// J^T J is rank deficient; the directions it cannot see are undetermined). The residuals are
+// samples of continuous signals, correlated from tick to tick, so these intervals are lower
+// bounds on the true uncertainty. The UE delay: from the profile of the cost over delay
+// (sim: quantised, no gradient), the delays whose cost rises by less than chi^2_1(95 %) / 2
+// sigma^2 = 1.92 sigma^2 over the best (Ceres' cost is half the sum of squares).
+#include <string>
+#include <vector>
+
+#include "design/identify/delay_search.hpp"
+
+namespace stance::design::identify {
+
+struct ParameterEstimate {
+  std::string name;
+  double initial = 0.0;  // the subject's value before the fit
+  double estimate = 0.0;
+  double lower_95 = 0.0, upper_95 = 0.0;
+  bool determined = false;
+  std::string why_not;  // when not determined
+};
+
+inline constexpr double kMaxRelativeHalfWidth = 0.5;  // CI half-width over 50 % of the estimate
+
+// Evaluates the Jacobian at `fit.x` (2 replays per parameter) and, when the delay was fitted,
+// fills the delay profile out to where the cost has risen past the threshold (one replay per
+// whole millisecond, the others held at the optimum). Leaves the model at the fitted delay.
+std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const ParameterChoice& choice,
+                                                    FitOutcome& fit, const FitOptions& options);
+
+}  // namespace stance::design::identify

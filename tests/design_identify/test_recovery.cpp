@@ -1,0 +1,107 @@
+// Parameter recovery (issue 12 §2 "Must show"): a session recorded from a subject whose arms
+// and strengths are set away from the defaults, identified from the recording alone starting
+// from the defaults, gives those parameters back, determined.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "config/model_bounds.hpp"
+#include "design/identify/identification.hpp"
+#include "tests/design_identify/identify_helpers.hpp"
+
+namespace stance::design::identify {
+namespace {
+
+using testing::s1;
+
+const config::ModelBounds& bounds() {
+  static const config::ModelBounds b =
+      config::load_model_bounds(std::string(STANCE_SOURCE_DIR) + "/config/model_bounds.toml");
+  return b;
+}
+
+// What the test fits: the arms and the two strengths it set; the other controlled groups
+// (RF, AB, TE) are at their true value 1 and left out to keep the test small.
+FitSelection selection() {
+  FitSelection s;
+  s.ue = true;
+  s.strength_groups = {"gs", "gm"};
+  return s;
+}
+
+config::Profile truth_profile() {
+  config::Profile p = s1();
+  p.upper_extremity.delay_s = 0.130;
+  p.upper_extremity.kp_n_per_m *= 1.3;
+  p.upper_extremity.kd_n_s_per_m *= 0.7;
+  p.upper_extremity.intrinsic_stiffness_n_per_m *= 1.4;
+  for (config::Muscle& m : p.muscles) {
+    if (muscle_group_of(m.name) == "gs") m.strength_scale = 0.8;
+    if (muscle_group_of(m.name) == "gm") m.strength_scale = 1.2;
+  }
+  return p;
+}
+
+void print(const Identification& id) {
+  for (const ParameterEstimate& e : id.estimates) {
+    std::printf("%-45s %10.4g -> %10.4g [%10.4g, %10.4g] %s %s\n", e.name.c_str(), e.initial, e.estimate,
+                e.lower_95, e.upper_95, e.determined ? "determined" : "UNDETERMINED", e.why_not.c_str());
+  }
+  for (const SignalError& s : id.fitted_errors) {
+    std::printf("%-12s rms %.4g (%.2f %% of range %.4g)\n", s.name.c_str(), s.rms, s.pct_of_range, s.range);
+  }
+  for (const std::string& n : id.choice.notes) std::printf("note: %s\n", n.c_str());
+  std::printf("%llu sims in %.1f s (%.1f sims/s), %d iterations, %s\n",
+              static_cast<unsigned long long>(id.simulations), id.seconds, id.simulations / id.seconds,
+              id.fit.iterations, id.fit.termination.c_str());
+}
+
+void expect_recovered(const Identification& id, double tolerance) {
+  const config::Profile truth = truth_profile();
+  const auto check = [&](const std::string& name, double true_value, double tol) {
+    const ParameterEstimate* e = id.find(name);
+    ASSERT_NE(e, nullptr) << name << " was not fitted";
+    EXPECT_TRUE(e->determined) << name << ": " << e->why_not;
+    EXPECT_NEAR(e->estimate, true_value, tol) << name;
+  };
+  check("upper_extremity.delay_s", truth.upper_extremity.delay_s, 0.020);
+  check("upper_extremity.kp_n_per_m", truth.upper_extremity.kp_n_per_m, tolerance * truth.upper_extremity.kp_n_per_m);
+  check("upper_extremity.kd_n_s_per_m", truth.upper_extremity.kd_n_s_per_m, tolerance * truth.upper_extremity.kd_n_s_per_m);
+  check("upper_extremity.intrinsic_stiffness_n_per_m", truth.upper_extremity.intrinsic_stiffness_n_per_m,
+        tolerance * truth.upper_extremity.intrinsic_stiffness_n_per_m);
+  check("strength_scale.gs", 0.8, tolerance * 0.8);
+  check("strength_scale.gm", 1.2, tolerance * 1.2);
+  // Walker-force fit RMS under 10 % of the recording's walker-force range.
+  for (const SignalError& s : id.fitted_errors) {
+    if (s.name == "walker_x_n" || s.name == "walker_y_n") {
+      EXPECT_LT(s.pct_of_range, 10.0) << s.name;
+    }
+  }
+}
+
+TEST(IdentifyRecovery, NoiseFreeRecording) {
+  sim::SimOptions o;
+  o.seed = 21;
+  o.sensor_noise_scale = 0.0;
+  o.postural_noise_scale = 0.0;
+  const auto ticks = testing::record_session(truth_profile(), o);
+  const RecordedSession session = analyse(testing::columns_of(ticks, s1()), s1());
+  const Identification id = identify(session, s1(), selection(), bounds());
+  print(id);
+  expect_recovered(id, 0.15);
+}
+
+TEST(IdentifyRecovery, NoisyRecording) {
+  sim::SimOptions o;
+  o.seed = 22;  // sensor and postural noise on
+  const auto ticks = testing::record_session(truth_profile(), o);
+  const RecordedSession session = analyse(testing::columns_of(ticks, s1()), s1());
+  const Identification id = identify(session, s1(), selection(), bounds());
+  print(id);
+  expect_recovered(id, 0.25);
+}
+
+}  // namespace
+}  // namespace stance::design::identify
