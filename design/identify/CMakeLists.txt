@@ -5,6 +5,7 @@ add_library(stance_design_identify STATIC
   recording_columns.cpp
   confidence.cpp
   fit_parameters.cpp
+  identify_command.cpp
   identification.cpp
   least_squares_fit.cpp
   delay_search.cpp

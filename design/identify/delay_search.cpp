@@ -39,6 +39,12 @@ FitOutcome fit(ResidualModel& model, const ParameterChoice& choice, const FitOpt
     return best;
   };
 
+  // The others first at the subject's own delay, so that the coarse scan holds plausible
+  // values (with the subject's defaults held, a far delay can look best and lead the least
+  // squares to a wrong basin: a delayed stiffness traded for an intrinsic one).
+  model.set_delay(std::clamp(static_cast<double>(std::lround(model.initial_delay() / q)), static_cast<double>(lo),
+                             static_cast<double>(hi)) * q);
+  least_squares(model, params, x, options.search_iterations, options.relative_step, out.iterations);
   long d = held_scan(lo, hi, steps(options.coarse_delay_step_s));
   const long half = steps(options.local_delay_half_width_s);
   for (int round = 0; round < options.search_rounds; ++round) {
