@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 namespace stance::design::identify {
 
@@ -24,37 +26,62 @@ FitOutcome fit(ResidualModel& model, const ParameterChoice& choice, const FitOpt
   const long lo = std::lround(std::ceil(choice.delay_bound.lower / q - 1e-9));
   const long hi = std::lround(std::floor(choice.delay_bound.upper / q + 1e-9));
   const auto steps = [&](double s) { return std::max(1L, std::lround(s / q)); };
-  // The best delay of from..to (every `step`), the others held at x.
-  const auto held_scan = [&](long from, long to, long step) {
-    long best = -1;
-    double best_cost = INFINITY;
-    for (long k = std::max(from, lo); k <= std::min(to, hi); k += step) {
-      model.set_delay(static_cast<double>(k) * q);
-      const double c = cost_at(model, x);
-      if (c < best_cost) {
-        best_cost = c;
-        best = k;
+  // The profile: the cost at a delay with the others refitted there, warm-started from the
+  // nearest delay already refitted (continuation along the valley: a longer delay trades
+  // delayed stiffness for intrinsic stiffness, so holding the others would stall).
+  std::map<long, std::pair<double, std::vector<double>>> profile;
+  const auto refit = [&](long k) {
+    k = std::clamp(k, lo, hi);
+    if (auto it = profile.find(k); it != profile.end()) return it->second.first;
+    std::vector<double> start = x;
+    long gap = -1;
+    for (const auto& [pk, pv] : profile) {
+      if (gap < 0 || std::labs(pk - k) < gap) {
+        gap = std::labs(pk - k);
+        start = pv.second;
       }
     }
-    return best;
+    model.set_delay(static_cast<double>(k) * q);
+    const double c = least_squares(model, params, start, options.search_iterations, options.relative_step,
+                                   out.iterations);
+    profile[k] = {c, start};
+    return c;
   };
-
-  // The others first at the subject's own delay, so that the coarse scan holds plausible
-  // values (with the subject's defaults held, a far delay can look best and lead the least
-  // squares to a wrong basin: a delayed stiffness traded for an intrinsic one).
-  model.set_delay(std::clamp(static_cast<double>(std::lround(model.initial_delay() / q)), static_cast<double>(lo),
-                             static_cast<double>(hi)) * q);
-  least_squares(model, params, x, options.search_iterations, options.relative_step, out.iterations);
-  long d = held_scan(lo, hi, steps(options.coarse_delay_step_s));
-  const long half = steps(options.local_delay_half_width_s);
-  for (int round = 0; round < options.search_rounds; ++round) {
-    model.set_delay(static_cast<double>(d) * q);
-    least_squares(model, params, x, options.search_iterations, options.relative_step, out.iterations);
-    long next = held_scan(d - half, d + half, steps(options.local_delay_step_s));
-    next = held_scan(next - steps(options.local_delay_step_s) + 1, next + steps(options.local_delay_step_s) - 1, 1);
-    if (next == d) break;
-    d = next;
+  const auto best = [&] {
+    long b = profile.begin()->first;
+    for (const auto& [k, v] : profile) {
+      if (v.first < profile[b].first) b = k;
+    }
+    return b;
+  };
+  // 1. From the subject's delay outward on the coarse grid while the profile falls.
+  const long d0 = std::clamp(std::lround(model.initial_delay() / q), lo, hi);
+  const long coarse = steps(options.coarse_delay_step_s);
+  refit(d0);
+  for (const long dir : {+1L, -1L}) {
+    double previous = profile[d0].first;
+    for (long k = d0 + dir * coarse; k >= lo && k <= hi; k += dir * coarse) {
+      const double c = refit(k);
+      if (c > previous) break;
+      previous = c;
+    }
   }
+  // 2. Golden-section on whole steps within a coarse step either side of the best.
+  long a = std::max(best() - coarse, lo), b = std::min(best() + coarse, hi);
+  const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
+  while (b - a > 2) {
+    const long c1 = b - std::lround(phi * static_cast<double>(b - a));
+    const long c2 = a + std::lround(phi * static_cast<double>(b - a));
+    if (c1 >= c2) break;
+    if (refit(c1) <= refit(c2)) {
+      b = c2;
+    } else {
+      a = c1;
+    }
+  }
+  for (long k = a; k <= b; ++k) refit(k);
+  const long d = best();
+  x = profile[d].second;
   model.set_delay(static_cast<double>(d) * q);
   out.cost = least_squares(model, params, x, options.max_iterations, options.relative_step,
                            out.iterations, &out.termination);

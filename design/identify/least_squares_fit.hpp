@@ -17,11 +17,8 @@ namespace stance::design::identify {
 struct FitOptions {
   int max_iterations = 10;      // of the final least squares
   int search_iterations = 3;    // of each refit during the delay search
-  int search_rounds = 3;        // refit / local delay scan alternations at most
   double relative_step = 1e-2;  // central difference step, scaled units (1 % of the start)
   double coarse_delay_step_s = 0.010;
-  double local_delay_half_width_s = 0.010;
-  double local_delay_step_s = 0.002;
   double physics_step_s = 0.001;  // the sim's delay quantum (SimOptions' 1 kHz)
 };
 

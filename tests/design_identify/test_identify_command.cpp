@@ -8,6 +8,7 @@
 
 #include "app/recording_file.hpp"
 #include "config/identity_hash.hpp"
+#include "config/load.hpp"
 #include "design/identify/identify_command.hpp"
 #include "tests/design_identify/identify_helpers.hpp"
 
@@ -24,11 +25,14 @@ fs::path scratch(const std::string& name) {
 }
 
 // A recording as `stance run --record` writes it: the CSV and its sidecar.
-fs::path write_recording(const std::string& name, const std::string& script, double length_s) {
+fs::path write_recording(const std::string& name, const std::string& script, double length_s,
+                         const config::Profile& recorded = s1(), bool noise = true) {
   const fs::path csv = scratch(name);
   sim::SimOptions o;
   o.seed = 4;
-  const auto run = app::testing::run_script(s1(), app::parse_command_script(script, name), length_s, o,
+  o.sensor_noise_scale = noise ? 1.0 : 0.0;
+  o.postural_noise_scale = noise ? 1.0 : 0.0;
+  const auto run = app::testing::run_script(recorded, app::parse_command_script(script, name), length_s, o,
                                             app::testing::loop_options(app::StimulationMode::feedback));
   app::CsvRecorder rec(csv, s1());
   for (const app::TickRecord& r : run.ticks) rec.write(r);
@@ -135,6 +139,52 @@ TEST(IdentifyCommand, RefusesAnUnknownParameterSet) {
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("unknown parameter set 'arms'"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(o.out));
+}
+
+// The success path, small: one strength fitted to a noise-free recording of S1 with weaker
+// GS (test_recovery.cpp does the noisy, many-parameter fits). The
+// profile written loads back (what check-config and trial accept) with the fitted value and
+// a [provenance] naming the recording by its SHA-256 and identity.
+TEST(IdentifyCommand, WritesAFittedProfileWithProvenance) {
+  config::Profile weak = s1();
+  for (config::Muscle& m : weak.muscles) {
+    if (m.name == "r_gs" || m.name == "l_gs") m.strength_scale = 0.8;
+  }
+  const fs::path csv = write_recording("weak_gs.csv", testing::identification_script(),
+                                       testing::kIdentificationLengthS, weak, /*noise=*/false);
+  const fs::path out = scratch("weak_gs_fitted.toml");
+  fs::remove(out);
+  IdentifyCommandOptions o;
+  o.subject = "S1";
+  o.record = csv.string();
+  o.out = out.string();
+  o.fit = "strength.gs";
+  ::testing::internal::CaptureStdout();
+  const int code = run_identify_command(o);
+  const std::string printed = ::testing::internal::GetCapturedStdout();
+  ASSERT_EQ(code, 0) << printed;
+  EXPECT_NE(printed.find("strength_scale.gs"), std::string::npos) << printed;
+  const config::Profile fitted = config::load_profile_by_name(out.string());
+  ASSERT_NE(fitted.find_muscle("r_gs"), nullptr);
+  EXPECT_NEAR(fitted.find_muscle("r_gs")->strength_scale, 0.8, 0.8 * 0.05);
+  EXPECT_EQ(fitted.find_muscle("r_gs")->strength_scale, fitted.find_muscle("l_gs")->strength_scale);
+  EXPECT_EQ(fitted.find_muscle("r_gm")->strength_scale, 1.0);
+  EXPECT_EQ(fitted.upper_extremity, s1().upper_extremity);
+  ASSERT_TRUE(fitted.provenance.has_value());
+  const auto value = [&](const std::string& key) {
+    for (const auto& [k, v] : fitted.provenance->entries) {
+      if (k == key) return v;
+    }
+    return std::string("<absent>");
+  };
+  const app::Recording rec = app::Recording::load(csv);
+  EXPECT_NE(value("recording_sha256").find(rec.sha256()), std::string::npos) << value("recording_sha256");
+  EXPECT_NE(value("recording_identity_hash").find(config::identity_hash(s1())), std::string::npos);
+  EXPECT_NE(value("fitted").find("strength_scale.gs"), std::string::npos) << value("fitted");
+  EXPECT_NE(value("command_line").find("--fit strength.gs"), std::string::npos);
+  EXPECT_NE(value("fit_rms_walker_x_n"), "<absent>");
+  EXPECT_NE(value("ci95_strength_scale_gs"), "<absent>");
+  EXPECT_NE(value("date"), "<absent>");
 }
 
 }  // namespace
