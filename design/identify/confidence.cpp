@@ -49,38 +49,46 @@ std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const 
   const std::size_t p = choice.parameters.size();
   const double m = static_cast<double>(model.residual_count());
   const double dof = std::max(1.0, m - static_cast<double>(p) - (fit.delay_fitted ? 1.0 : 0.0));
-  const double sigma2 = 2.0 * fit.cost / dof;
   std::vector<ParameterEstimate> out;
 
   if (fit.delay_fitted) {
     const double q = options.physics_step_s;
-    const double threshold = fit.cost + 0.5 * kChi2One95 * sigma2;
     ParameterEstimate e;
     e.name = "upper_extremity.delay_s";
     e.initial = model.initial_delay();
-    e.estimate = fit.delay_s;
     // Walk out from the optimum one step at a time with the others held (one replay each);
     // where the cost crosses the threshold, refit the others there: if that brings it back
     // under, the walk goes on from the refitted values (the profile, not the conditional
-    // cost, decides the interval). Past 50 % of the estimate the delay is undetermined anyway.
-    const double max_width = kMaxRelativeHalfWidth * fit.delay_s;
+    // cost, decides the interval); if it brings it below the optimum, the search had stopped
+    // short and that delay becomes the optimum. Past 50 % of the estimate, or after
+    // kMaxWalkRefits refits, the delay is undetermined.
+    constexpr int kMaxWalkRefits = 8;
+    bool adopted = false;
     const auto walk = [&](double direction, double bound, bool& open) {
       std::vector<double> x = fit.x;
       double edge = fit.delay_s;
       open = true;
+      int refits = 0;
       for (double d = fit.delay_s + direction * q;
-           direction * (bound - d) >= -1e-12 && std::abs(d - fit.delay_s) <= max_width + 1e-12;
+           direction * (bound - d) >= -1e-12 && std::abs(d - fit.delay_s) <= kMaxRelativeHalfWidth * fit.delay_s + 1e-12;
            d += direction * q) {
+        const double threshold = fit.cost + 0.5 * kChi2One95 * (2.0 * fit.cost / dof);
         edge = d;
         model.set_delay(d);
         double c = cost_at(model, x);
         fit.delay_profile.push_back({d, c, false});
         if (c <= threshold) continue;
+        if (++refits > kMaxWalkRefits) break;
         std::vector<double> refitted = x;
         c = least_squares(model, choice.parameters, refitted, options.search_iterations,
-                          options.relative_step, fit.iterations);
+                          options.relative_step, fit.iterations, nullptr, Differences::forward);
         fit.delay_profile.push_back({d, c, true});
-        if (c > threshold) {
+        if (c < fit.cost) {
+          fit.cost = c;
+          fit.delay_s = d;
+          fit.x = refitted;
+          adopted = true;
+        } else if (c > threshold) {
           open = false;
           break;
         }
@@ -89,17 +97,22 @@ std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const 
       return edge;
     };
     bool open_low = true, open_high = true;
-    e.lower_95 = walk(-1.0, choice.delay_bound.lower, open_low);
     e.upper_95 = walk(+1.0, choice.delay_bound.upper, open_high);
+    e.lower_95 = walk(-1.0, choice.delay_bound.lower, open_low);
     model.set_delay(fit.delay_s);
+    if (adopted) {
+      fit.cost = least_squares(model, choice.parameters, fit.x, options.max_iterations,
+                               options.relative_step, fit.iterations, &fit.termination);
+    }
+    e.estimate = fit.delay_s;
     std::sort(fit.delay_profile.begin(), fit.delay_profile.end(),
               [](const DelayPoint& a, const DelayPoint& b) { return a.delay_s < b.delay_s; });
     judge(e);
     if (open_low || open_high) {
       e.determined = false;
       e.why_not = fmt::format(
-          "the cost over delay stays within the 95 % threshold out to {} (the bound or 50 % of the estimate)",
-          open_low ? "below" : "above");
+          "the cost over delay stays within the 95 % threshold {} (to the bound, 50 % of the estimate or {} refits)",
+          open_low ? "below" : "above", kMaxWalkRefits);
     }
     out.push_back(e);
   }
@@ -123,6 +136,7 @@ std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const 
         }
       }
     }
+    const double sigma2 = 2.0 * fit.cost / dof;
     for (std::size_t i = 0; i < p; ++i) {
       const FitParameter& fp = choice.parameters[i];
       ParameterEstimate e;

@@ -25,9 +25,10 @@ struct ParameterEstimate {
 
 inline constexpr double kMaxRelativeHalfWidth = 0.5;  // CI half-width over 50 % of the estimate
 
-// Evaluates the Jacobian at `fit.x` (2 replays per parameter) and, when the delay was fitted,
-// fills the delay profile out to where the cost has risen past the threshold (one replay per
-// whole millisecond, the others held at the optimum). Leaves the model at the fitted delay.
+// When the delay was fitted, walks the delay profile out to where the cost has risen past the
+// threshold (confidence.cpp says how; a walk that finds a lower cost moves the optimum there,
+// updating `fit`), then evaluates the Jacobian at `fit.x` (2 replays per parameter). Leaves
+// the model at the fitted delay.
 std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const ParameterChoice& choice,
                                                     FitOutcome& fit, const FitOptions& options);
 

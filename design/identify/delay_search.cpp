@@ -43,7 +43,7 @@ FitOutcome fit(ResidualModel& model, const ParameterChoice& choice, const FitOpt
     }
     model.set_delay(static_cast<double>(k) * q);
     const double c = least_squares(model, params, start, options.search_iterations, options.relative_step,
-                                   out.iterations);
+                                   out.iterations, nullptr, Differences::forward);
     profile[k] = {c, start};
     return c;
   };
@@ -66,20 +66,24 @@ FitOutcome fit(ResidualModel& model, const ParameterChoice& choice, const FitOpt
       previous = c;
     }
   }
-  // 2. Golden-section on whole steps within a coarse step either side of the best.
-  long a = std::max(best() - coarse, lo), b = std::min(best() + coarse, hi);
-  const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
-  while (b - a > 2) {
-    const long c1 = b - std::lround(phi * static_cast<double>(b - a));
-    const long c2 = a + std::lround(phi * static_cast<double>(b - a));
-    if (c1 >= c2) break;
-    if (refit(c1) <= refit(c2)) {
-      b = c2;
-    } else {
-      a = c1;
-    }
-  }
-  for (long k = a; k <= b; ++k) refit(k);
+  // 2. The vertex of the parabola through the best coarse point and its neighbours, refitted
+  //    with its neighbours at a finer spacing, then that parabola's vertex once more: the
+  //    profile is smooth on this scale (the valley of 1.), so two parabolic steps land within
+  //    a step or two of its minimum for a handful of refits.
+  const auto vertex = [&](long centre, long spacing) {
+    const long l = std::max(centre - spacing, lo), r = std::min(centre + spacing, hi);
+    if (l == centre || r == centre) return centre;
+    const double fl = refit(l), fc = refit(centre), fr = refit(r);
+    const double curvature = fl - 2.0 * fc + fr;
+    if (!(curvature > 0.0)) return centre;
+    const double offset = 0.5 * (fl - fr) / curvature;  // in units of `spacing`
+    return std::clamp(centre + std::lround(offset * static_cast<double>(spacing)), l, r);
+  };
+  const long fine = std::max(1L, coarse / 5);
+  long v = vertex(best(), coarse);
+  refit(v);
+  v = vertex(best(), fine);
+  refit(v);
   const long d = best();
   x = profile[d].second;
   model.set_delay(static_cast<double>(d) * q);

@@ -20,9 +20,9 @@ double cost_at(ResidualModel& model, const std::vector<double>& x) {
 
 double least_squares(ResidualModel& model, const std::vector<FitParameter>& parameters,
                      std::vector<double>& x, int max_iterations, double relative_step,
-                     int& iterations, std::string* termination) {
+                     int& iterations, std::string* termination, Differences differences) {
   if (x.empty()) return cost_at(model, x);
-  auto* cost = new ReplayCost(model, parameters, relative_step);
+  auto* cost = new ReplayCost(model, parameters, relative_step, differences == Differences::central);
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, x.data());
   for (std::size_t k = 0; k < parameters.size(); ++k) {

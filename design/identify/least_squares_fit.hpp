@@ -38,11 +38,14 @@ struct FitOutcome {
   std::string termination;                // of the final fit
 };
 
+enum class Differences { central, forward };
+
 // One bounded least-squares fit at the model's current delay from `x` (updated in place).
 // Returns the final cost; adds the iterations done to `iterations`.
 double least_squares(ResidualModel& model, const std::vector<FitParameter>& parameters,
                      std::vector<double>& x, int max_iterations, double relative_step,
-                     int& iterations, std::string* termination = nullptr);
+                     int& iterations, std::string* termination = nullptr,
+                     Differences differences = Differences::central);
 
 // Ceres' cost (1/2 sum of squares) at `x` and the model's current delay: one simulation.
 double cost_at(ResidualModel& model, const std::vector<double>& x);

@@ -6,8 +6,8 @@
 namespace stance::design::identify {
 
 ReplayCost::ReplayCost(ResidualModel& model, const std::vector<FitParameter>& parameters,
-                       double relative_step)
-    : model_(model), relative_step_(relative_step) {
+                       double relative_step, bool central)
+    : model_(model), relative_step_(relative_step), central_(central) {
   for (const FitParameter& p : parameters) {
     lower_.push_back(p.bound.lower / p.initial);
     upper_.push_back(p.bound.upper / p.initial);
@@ -29,7 +29,7 @@ bool ReplayCost::Evaluate(double const* const* parameters, double* residuals, do
     const double x0 = x_[k];
     const double h = relative_step_ * std::max(std::abs(x0), 1.0);
     const bool up = x0 + h <= upper_[k];
-    const bool down = x0 - h >= lower_[k];
+    const bool down = x0 - h >= lower_[k] && (central_ || !up);
     const double hi = up ? x0 + h : x0;
     const double lo = down ? x0 - h : x0;
     if (up) {

@@ -15,13 +15,17 @@ namespace stance::design::identify {
 
 class ReplayCost final : public ceres::CostFunction {
  public:
-  ReplayCost(ResidualModel& model, const std::vector<FitParameter>& parameters, double relative_step);
+  // central = false: forward differences (one replay per parameter instead of two), for the
+  // refits of the delay search; the final fit and the confidence intervals use central ones.
+  ReplayCost(ResidualModel& model, const std::vector<FitParameter>& parameters, double relative_step,
+             bool central = true);
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
  private:
   ResidualModel& model_;
   std::vector<double> lower_, upper_;  // scaled bounds
   double relative_step_;
+  bool central_;
   mutable std::vector<double> x_, plus_, minus_;
 };
 
