@@ -9,7 +9,12 @@
 // arms' total stiffness kp + intrinsic stiffness (565.1 vs 565.1) and the strengths, but the
 // split between delayed and intrinsic stiffness trades against the delay along a valley whose
 // cost is ~0 for delays 128-134 ms; the delay's profile walk ran out of refits (reported
-// undetermined). Both the identifiability of that split (a recording that separates them:
+// undetermined). With sensor and postural noise on in the recording (seed 22): GS 1.019 (0.8)
+// and GM 0.888 (1.2) reported determined with 95 % CIs that miss the truth, the arm
+// parameters undetermined, walker RMS 2.2-2.4 % of range, 2940 replays in 375 s: the
+// recording's noise-driven sway (and the feedback PWs answering it) cannot be replayed open
+// loop, and the tick-to-tick correlated residuals make the Jacobian CIs far too narrow.
+// The identifiability of that split (a recording that separates them:
 // pulls of other shapes or durations) and the replay count (~4x too many for the 2-minute
 // budget) are open.
 #include <gtest/gtest.h>
