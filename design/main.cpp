@@ -8,6 +8,7 @@
 
 #include "design/calibrate/calibrate_command.hpp"
 #include "design/command_context.hpp"
+#include "design/identify/identify_command.hpp"
 #include "design/tune_command.hpp"
 #ifdef STANCE_DESIGN_MPI
 #include "design/mpi/mpi_bfe.hpp"
@@ -30,10 +31,13 @@ int main(int argc, char** argv) {
     if (i > 0) context.command_line += ' ';
     context.command_line += argv[i];
   }
+  design::identify::register_identify_command(cli);
   design::register_tune_command(cli, context);
   design::register_calibrate_command(cli, context);
   try {
     cli.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a subcommand that ended with its own code (identify)
   } catch (const CLI::ParseError& e) {
     const int code = cli.exit(e);
     return code == 0 ? 0 : 2;  // bad options are bad input
