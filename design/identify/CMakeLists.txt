@@ -15,3 +15,4 @@ add_library(stance_design_identify STATIC
 target_link_libraries(stance_design_identify PUBLIC
   stance_app stance_sim stance_control stance_config stance_core Ceres::ceres fmt::fmt CLI11::CLI11
   stance_warnings)
+target_link_libraries(stance-design PRIVATE stance_design_identify)
