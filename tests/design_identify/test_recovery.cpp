@@ -2,7 +2,12 @@
 // and strengths are set away from the defaults, identified from the recording alone starting
 // from the defaults, gives those parameters back, determined.
 //
-// NOT PASSING YET, so disabled (run with --gtest_also_run_disabled_tests). Measured at
+// What passes, and runs (label slow): on a noise-free recording the strengths come back
+// determined, kp and kd within 15 %, the delay within 20 ms, the arms' total stiffness
+// (kp + intrinsic) within 5 % and the walker fit within 10 % of its range; the test asserts
+// exactly that. What issue 12 asks beyond it (intrinsic stiffness within 15 %, every
+// parameter determined, the same within 25 % with noise on, under 2 minutes) does not pass
+// yet: NoisyRecording stays disabled (run with --gtest_also_run_disabled_tests). Measured at
 // 2026-12-21 16:22 on the noise-free recording (Release, 2 busy cores): delay 0.134 s (truth
 // 0.130), kp 372.9 (425.1), kd 65.4 (70), intrinsic stiffness 192.2 (140: 37 % off), GS 0.7999,
 // GM 1.200, walker RMS 0.00 % of range, 2142 replays in 147 s. The recording determines the
@@ -97,7 +102,46 @@ void expect_recovered(const Identification& id, double tolerance) {
   }
 }
 
-TEST(IdentifyRecovery, DISABLED_NoiseFreeRecording) {
+TEST(IdentifyRecovery, NoiseFreeRecordingGivesStrengthsGainsDelayAndTotalArmStiffness) {
+  sim::SimOptions o;
+  o.seed = 21;
+  o.sensor_noise_scale = 0.0;
+  o.postural_noise_scale = 0.0;
+  const auto ticks = testing::record_session(truth_profile(), o);
+  const RecordedSession session = analyse(testing::columns_of(ticks, s1()), s1());
+  const Identification id = identify(session, s1(), selection(), bounds());
+  print(id);
+  const config::Profile truth = truth_profile();
+  const auto estimate = [&](const std::string& name) {
+    const ParameterEstimate* e = id.find(name);
+    EXPECT_NE(e, nullptr) << name << " was not fitted";
+    return e;
+  };
+  const auto* delay = estimate("upper_extremity.delay_s");
+  const auto* kp = estimate("upper_extremity.kp_n_per_m");
+  const auto* kd = estimate("upper_extremity.kd_n_s_per_m");
+  const auto* k = estimate("upper_extremity.intrinsic_stiffness_n_per_m");
+  const auto* gs = estimate("strength_scale.gs");
+  const auto* gm = estimate("strength_scale.gm");
+  ASSERT_TRUE(delay && kp && kd && k && gs && gm);
+  EXPECT_NEAR(delay->estimate, truth.upper_extremity.delay_s, 0.020);
+  EXPECT_NEAR(kp->estimate, truth.upper_extremity.kp_n_per_m, 0.15 * truth.upper_extremity.kp_n_per_m);
+  EXPECT_NEAR(kd->estimate, truth.upper_extremity.kd_n_s_per_m, 0.15 * truth.upper_extremity.kd_n_s_per_m);
+  const double total = truth.upper_extremity.kp_n_per_m + truth.upper_extremity.intrinsic_stiffness_n_per_m;
+  EXPECT_NEAR(kp->estimate + k->estimate, total, 0.05 * total) << "the arms' total stiffness";
+  for (const auto* e : {gs, gm}) EXPECT_TRUE(e->determined) << e->name << ": " << e->why_not;
+  EXPECT_NEAR(gs->estimate, 0.8, 0.15 * 0.8);
+  EXPECT_NEAR(gm->estimate, 1.2, 0.15 * 1.2);
+  for (const SignalError& s : id.fitted_errors) {
+    if (s.name == "walker_x_n" || s.name == "walker_y_n") {
+      EXPECT_LT(s.pct_of_range, 10.0) << s.name;
+    }
+  }
+}
+
+// Issue 12's full must-show on the noise-free recording (intrinsic stiffness within 15 %, the
+// delay determined): does not pass yet, see the header.
+TEST(IdentifyRecovery, DISABLED_NoiseFreeRecordingEveryParameterDeterminedWithin15Percent) {
   sim::SimOptions o;
   o.seed = 21;
   o.sensor_noise_scale = 0.0;
