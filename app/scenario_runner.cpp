@@ -89,7 +89,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profil
   LoopOptions loop_options;
   loop_options.stimulation = scenario.stimulation;
   SimSession session(profile, sim_options, loop_options,
-                     [&injector](drivers::DriverSet& set, sim::World& world) {
+                     [&injector](drivers::DriverSet& set, sim::Subject& world) {
                        injector.install(set, world);
                      });
   // The e-stop button beside the console: in simulation a scenario event (estop_input press).

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/make_subject.hpp"
+
 namespace stance::app {
 
 Nanos control_period(double rate_hz) {
@@ -14,7 +16,7 @@ Nanos control_period(double rate_hz) {
 SimSession::SimSession(const config::Profile& profile, const sim::SimOptions& sim_options,
                        const LoopOptions& loop_options, const DriverDecorator& decorate)
     : profile_(profile),
-      world_(std::make_unique<sim::World>(profile, sim_options)),
+      world_(sim::make_subject(profile, sim_options)),
       drivers_(sim::make_sim_drivers(*world_)),
       period_(control_period(profile.control.rate_hz)) {
   if (decorate) decorate(drivers_, *world_);

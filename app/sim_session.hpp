@@ -12,13 +12,13 @@
 #include "app/session.hpp"
 #include "config/profile.hpp"
 #include "sim/sim_drivers.hpp"
-#include "sim/world.hpp"
+#include "sim/subject.hpp"
 
 namespace stance::app {
 
 // Called once with the simulated drivers before they are brought up, to put decorators in
 // front of them (fault injection, sim/fault_injection/): it may replace any driver in the set.
-using DriverDecorator = std::function<void(drivers::DriverSet&, sim::World&)>;
+using DriverDecorator = std::function<void(drivers::DriverSet&, sim::Subject&)>;
 
 class SimSession final : public Session {
  public:
@@ -39,14 +39,14 @@ class SimSession final : public Session {
   ControlLoop& loop() { return *loop_; }
   const ControlLoop& loop() const override { return *loop_; }
   bool subject_fell() const override { return world_->truth().fallen; }
-  sim::World& world() { return *world_; }
-  const sim::World& world() const { return *world_; }
+  sim::Subject& world() { return *world_; }
+  const sim::Subject& world() const { return *world_; }
 
  private:
   void follow_transitions(states::State before, bool ramp_before);
 
   const config::Profile& profile_;
-  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<sim::Subject> world_;
   drivers::DriverSet drivers_;
   std::unique_ptr<ControlLoop> loop_;
   Nanos period_ = 0;

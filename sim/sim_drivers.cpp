@@ -54,7 +54,7 @@ drivers::IoResult SimActuator::do_read(ActuatorStatus& status) {
   return drivers::IoResult::ok;
 }
 
-drivers::DriverSet make_sim_drivers(World& world) {
+drivers::DriverSet make_sim_drivers(Subject& world) {
   drivers::DriverSet set;
   set.stimulator = std::make_unique<SimStimulator>(world);
   set.force_plates = std::make_unique<SimForcePlates>(world);

@@ -2,7 +2,7 @@
 // Simulated drivers behind the same contracts as the hardware ones (drivers/interfaces.hpp):
 // each reads or writes the simulated World it was made for. The World must outlive them.
 #include "drivers/interfaces.hpp"
-#include "sim/world.hpp"
+#include "sim/subject.hpp"
 
 namespace stance::sim {
 
@@ -12,7 +12,7 @@ namespace stance::sim {
 // changes nothing.
 class SimStimulator final : public drivers::Stimulator {
  public:
-  explicit SimStimulator(World& world) : world_(world) {}
+  explicit SimStimulator(Subject& world) : world_(world) {}
   std::string_view device_name() const override { return "sim_stimulator"; }
 
  protected:
@@ -20,31 +20,31 @@ class SimStimulator final : public drivers::Stimulator {
   drivers::IoResult do_read(StimulatorStatus& status) override;
 
  private:
-  World& world_;
+  Subject& world_;
 };
 
 class SimForcePlates final : public drivers::ForcePlates {
  public:
-  explicit SimForcePlates(World& world) : world_(world) {}
+  explicit SimForcePlates(Subject& world) : world_(world) {}
   std::string_view device_name() const override { return "sim_force_plates"; }
 
  protected:
   drivers::IoResult do_read(ForcePlateSample& sample) override;
 
  private:
-  World& world_;
+  Subject& world_;
 };
 
 class SimWalkerHandles final : public drivers::WalkerHandles {
  public:
-  explicit SimWalkerHandles(World& world) : world_(world) {}
+  explicit SimWalkerHandles(Subject& world) : world_(world) {}
   std::string_view device_name() const override { return "sim_walker_handles"; }
 
  protected:
   drivers::IoResult do_read(WalkerSample& sample) override;
 
  private:
-  World& world_;
+  Subject& world_;
 };
 
 // The 9 joint DOF of core/sensors.hpp from the model: trunk pitch is the HAT's pitch from
@@ -53,20 +53,20 @@ class SimWalkerHandles final : public drivers::WalkerHandles {
 // their locked (0) angle unless they buckle.
 class SimJointSensors final : public drivers::JointSensors {
  public:
-  explicit SimJointSensors(World& world) : world_(world) {}
+  explicit SimJointSensors(Subject& world) : world_(world) {}
   std::string_view device_name() const override { return "sim_joint_sensors"; }
 
  protected:
   drivers::IoResult do_read(JointSample& sample) override;
 
  private:
-  World& world_;
+  Subject& world_;
 };
 
 // play() starts a pull in the world; refused (error, with the reason) while one is playing.
 class SimActuator final : public drivers::PerturbationActuator {
  public:
-  explicit SimActuator(World& world) : world_(world) {}
+  explicit SimActuator(Subject& world) : world_(world) {}
   std::string_view device_name() const override { return "sim_actuator"; }
 
  protected:
@@ -74,9 +74,9 @@ class SimActuator final : public drivers::PerturbationActuator {
   drivers::IoResult do_read(ActuatorStatus& status) override;
 
  private:
-  World& world_;
+  Subject& world_;
 };
 
-drivers::DriverSet make_sim_drivers(World& world);
+drivers::DriverSet make_sim_drivers(Subject& world);
 
 }  // namespace stance::sim

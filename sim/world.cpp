@@ -52,17 +52,6 @@ constexpr double kCoronalNoiseNm = 1.15;
 
 }  // namespace
 
-std::string_view to_string(SubjectPhase p) {
-  switch (p) {
-    case SubjectPhase::seated: return "seated";
-    case SubjectPhase::rising: return "rising";
-    case SubjectPhase::standing: return "standing";
-    case SubjectPhase::lowering: return "lowering";
-    case SubjectPhase::fallen: return "fallen";
-  }
-  return "?";
-}
-
 World::World(const config::Profile& profile, const SimOptions& options)
     : profile_(profile),
       options_(options),

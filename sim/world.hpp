@@ -37,43 +37,10 @@
 #include "sim/muscle.hpp"
 #include "sim/noise.hpp"
 #include "sim/sagittal.hpp"
+#include "sim/subject.hpp"
 #include "sim/upper_extremity.hpp"
 
 namespace stance::sim {
-
-struct SimOptions {
-  std::uint64_t seed = 1;
-  bool walker = true;    // false: no arms on a walker at all
-  bool fatigue = false;  // muscle fatigue (MuscleParams)
-  double physics_rate_hz = 1000.0;
-  double sensor_noise_scale = 1.0;    // 0 turns sensor noise off
-  double postural_noise_scale = 1.0;  // 0 turns the internal postural disturbance off
-};
-
-enum class SubjectPhase : std::uint8_t { seated, rising, standing, lowering, fallen };
-std::string_view to_string(SubjectPhase p);
-
-struct Truth {
-  Vec3 com_m{};         // whole-body centre of mass, design frame
-  Vec2 com_ground_m{};  // its ground projection
-  double ankle_pitch_rad = 0.0;  // leg lean forward from vertical (= ankle dorsiflexion)
-  double hip_pitch_rad = 0.0;    // hip flexion (HAT relative to the legs)
-  double coronal_rad = 0.0;      // sideways sway of the coronal linkage, left positive
-  bool seated = true;            // in the chair or in a transfer: nothing can fall
-  bool fallen = false;           // latched: the first fall of this World
-  Nanos fell_at = 0;
-  std::string fall_reason;
-
-  SubjectPhase phase = SubjectPhase::seated;
-  double trunk_pitch_rad = 0.0;                // HAT pitch from vertical, forward positive
-  double knee_flexion_left_rad = 0.0, knee_flexion_right_rad = 0.0;
-  double hip_abduction_left_rad = 0.0, hip_abduction_right_rad = 0.0;
-  Vec3 shoulder_m{};         // midpoint of the shoulders (where the walker's force acts)
-  Vec2 cop_m{};              // noise-free whole-body CoP on the plates
-  double plates_fz_n = 0.0;  // noise-free vertical load on both plates
-  Vec3 walker_force_n{};     // resultant the walker exerts on the subject
-  Vec2 pull_force_n{};       // the actuator's force on the subject
-};
 
 // Why a standing subject fell; also the strings in Truth::fall_reason.
 namespace fall {
@@ -81,7 +48,7 @@ constexpr double kAnkleLimitRad = 0.349;  // 20 deg of leg lean either way
 constexpr double kTrunkLimitRad = 0.785;  // 45 deg of HAT pitch either way
 }  // namespace fall
 
-class World {
+class World final : public Subject {
  public:
   // Copies the profile. Throws std::invalid_argument naming what is wrong with the profile or
   // the options (physics rate outside 200 Hz - 100 kHz, noise scales < 0, subject, muscles,
@@ -92,47 +59,48 @@ class World {
   World& operator=(const World&) = delete;
 
   // Integrates at the physics rate up to t (no-op if t <= now()).
-  void advance_to(Nanos t);
-  Nanos now() const { return now_; }
-  Nanos physics_step() const { return dt_ns_; }
+  SubjectModel model() const override { return SubjectModel::two_plane; }
+  void advance_to(Nanos t) override;
+  Nanos now() const override { return now_; }
+  Nanos physics_step() const override { return dt_ns_; }
 
   // Sit-to-stand over `duration` from `now` (the world is advanced to `now` first). From
   // seated, or from a transfer to the chair that is still under way; a no-op when already
   // rising or standing. Throws std::invalid_argument for duration <= 0 and std::logic_error
   // after a fall (begin_sit first: staff put the subject back in the chair).
-  void begin_rise(Nanos now, Nanos duration);
+  void begin_rise(Nanos now, Nanos duration) override;
   // Stand-to-sit over `duration`: the chair catches the subject. From standing, rising or
   // fallen; restarts from the current pose when already lowering; a no-op when seated.
-  void begin_sit(Nanos now, Nanos duration);
+  void begin_sit(Nanos now, Nanos duration) override;
 
   // The posture's CoP target (the display's blue circle), design frame, mm: the walker
   // reference and the standing posture follow it.
-  void set_posture_target_mm(Vec2 target_mm);
-  Vec2 posture_target_mm() const { return target_mm_; }
+  void set_posture_target_mm(Vec2 target_mm) override;
+  Vec2 posture_target_mm() const override { return target_mm_; }
 
   // What the stimulator delivers, effective after the electromechanical delay. Channels not
   // named keep their last output. Throws std::invalid_argument (and changes nothing) for a
   // channel the profile does not have or a negative / non-finite value.
-  void apply_stimulation(const std::vector<safety::ChannelCommand>& channels);
+  void apply_stimulation(const std::vector<safety::ChannelCommand>& channels) override;
 
   // Starts a pull at now(); false while one is playing. Throws like PullActuator::start.
-  bool start_pull(const PullProfile& pull);
+  bool start_pull(const PullProfile& pull) override;
 
   // Sensor samples at now(): stamp = now(); the sequence number increases with each new
   // sample and repeats (with the same values) when asked twice at the same time.
-  ForcePlateSample plates();
-  WalkerSample walker();
-  JointSample joints();
-  ActuatorStatus actuator();
-  StimulatorStatus stimulator_status();
+  ForcePlateSample plates() override;
+  WalkerSample walker() override;
+  JointSample joints() override;
+  ActuatorStatus actuator() override;
   // The same into `status`, reusing its channel storage (the simulated driver's read, every
   // control tick).
-  void read_stimulator_status(StimulatorStatus& status);
+  void read_stimulator_status(StimulatorStatus& status) override;
+  const std::optional<std::string>& engine_fault() const override { return no_engine_fault_; }
 
-  const Truth& truth() const { return truth_; }
-  double walker_force_n() const;  // magnitude of the walker's resultant on the subject
-  const config::Profile& profile() const { return profile_; }
-  const MuscleBank& muscles() const { return muscles_; }
+  const Truth& truth() const override { return truth_; }
+  double walker_force_n() const override;
+  const config::Profile& profile() const override { return profile_; }
+  const MuscleBank& muscles() const override { return muscles_; }
   const Anthropometry& body() const { return body_; }
   const SagittalState& sagittal_state() const { return sag_; }
   const CoronalState& coronal_state() const { return cor_; }
@@ -176,6 +144,7 @@ class World {
   void update_truth();
 
   config::Profile profile_;
+  std::optional<std::string> no_engine_fault_;  // the two-plane model has no engine to fail
   SimOptions options_;
   Anthropometry body_;
   Nanos dt_ns_ = 0;

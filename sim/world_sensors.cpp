@@ -101,12 +101,6 @@ JointSample World::joints() {
 
 ActuatorStatus World::actuator() { return actuator_.status(now_); }
 
-StimulatorStatus World::stimulator_status() {
-  StimulatorStatus st;
-  read_stimulator_status(st);
-  return st;
-}
-
 void World::read_stimulator_status(StimulatorStatus& status) {
   std::vector<ChannelStatus> channels = std::move(status.channels);
   status = StimulatorStatus{};  // every other field as a fresh status has it

@@ -4,7 +4,7 @@
 
 namespace stance::sim::can_devices {
 
-DeviceSimulators::DeviceSimulators(can::CanBus& bus, World& world, const can::NetworkLayout& layout,
+DeviceSimulators::DeviceSimulators(can::CanBus& bus, Subject& world, const can::NetworkLayout& layout,
                                    const PullShape& lab_shape)
     : endpoint_(bus), world_(world), layout_(layout) {
   if (std::string p = can::layout_problem(layout); !p.empty()) throw std::invalid_argument(p);

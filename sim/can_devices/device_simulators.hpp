@@ -21,7 +21,7 @@ namespace stance::sim::can_devices {
 class DeviceSimulators {
  public:
   // The world and bus must outlive this.
-  DeviceSimulators(can::CanBus& bus, World& world, const can::NetworkLayout& layout,
+  DeviceSimulators(can::CanBus& bus, Subject& world, const can::NetworkLayout& layout,
                    const PullShape& lab_shape = {});
   DeviceSimulators(const DeviceSimulators&) = delete;
   DeviceSimulators& operator=(const DeviceSimulators&) = delete;
@@ -38,7 +38,7 @@ class DeviceSimulators {
   SimEstopNode& estop() { return *estop_; }
   Room& room() { return *room_; }
   can::CanEndpoint& endpoint() { return endpoint_; }
-  World& world() { return world_; }
+  Subject& world() { return world_; }
   const can::NetworkLayout& layout() const { return layout_; }
   std::uint64_t syncs() const { return syncs_; }
   // Every node at once: heartbeats off (the nodes keep working).
@@ -49,7 +49,7 @@ class DeviceSimulators {
   void service(Nanos now);
 
   can::CanEndpoint endpoint_;
-  World& world_;
+  Subject& world_;
   can::NetworkLayout layout_;
   std::unique_ptr<SimStimulatorNode> stimulator_;
   std::array<std::unique_ptr<SimDriveNode>, 4> drives_;

@@ -7,7 +7,7 @@
 
 namespace stance::sim::can_devices {
 
-Room::Room(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, World& world)
+Room::Room(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, Subject& world)
     : endpoint_(endpoint), layout_(layout), world_(world) {
   endpoint_.on(can::canopen::cob::tpdo1 + layout.controller,
                [this](const can::CanFrame& f) { on_state(f); });

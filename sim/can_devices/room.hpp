@@ -11,7 +11,7 @@ namespace stance::sim::can_devices {
 
 class Room {
  public:
-  Room(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, World& world);
+  Room(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, Subject& world);
   std::uint64_t rises() const { return rises_; }
   std::uint64_t sits() const { return sits_; }
 
@@ -20,7 +20,7 @@ class Room {
 
   can::CanEndpoint& endpoint_;
   can::NetworkLayout layout_;
-  World& world_;
+  Subject& world_;
   bool seen_ = false;
   can::ControllerState last_{};
   std::uint64_t rises_ = 0;

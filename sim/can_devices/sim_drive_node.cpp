@@ -16,7 +16,7 @@ constexpr double kQuickStopSlope = 10000.0;  // per mille per second (0x6085)
 }  // namespace
 
 SimDriveNode::SimDriveNode(can::CanEndpoint& endpoint, const can::NetworkLayout& layout,
-                           PullDirection dir, World& world, const PullShape& lab_shape)
+                           PullDirection dir, Subject& world, const PullShape& lab_shape)
     : SimNode(endpoint, layout.actuator_for(dir), layout.heartbeat_period,
               "actuator " + std::string(to_string(dir))),
       layout_(layout),

@@ -20,7 +20,7 @@ namespace stance::sim::can_devices {
 class SimDriveNode final : public SimNode {
  public:
   SimDriveNode(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, PullDirection dir,
-               World& world, const PullShape& lab_shape = {});
+               Subject& world, const PullShape& lab_shape = {});
 
   void on_sync(Nanos now);
   // Fault injection: the condition appears (EMCY `code`, fault reaction, fault) / goes away
@@ -48,7 +48,7 @@ class SimDriveNode final : public SimNode {
 
   can::NetworkLayout layout_;
   PullDirection direction_;
-  World& world_;
+  Subject& world_;
   PullShape lab_shape_;
   can::cia402::PowerState power_ = can::cia402::PowerState::not_ready_to_switch_on;
   std::uint16_t controlword_ = 0;

@@ -6,7 +6,7 @@
 namespace stance::sim::can_devices {
 
 SimSensorNode::SimSensorNode(can::CanEndpoint& endpoint, const can::NetworkLayout& layout,
-                             World& world)
+                             Subject& world)
     : SimNode(endpoint, layout.sensors, layout.heartbeat_period, "sensor node"),
       layout_(layout),
       world_(world) {}

@@ -9,7 +9,7 @@ namespace stance::sim::can_devices {
 
 class SimSensorNode final : public SimNode {
  public:
-  SimSensorNode(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, World& world);
+  SimSensorNode(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, Subject& world);
   void on_sync(Nanos now);
   std::uint64_t samples_sent() const { return samples_; }
   // Off: the node answers NMT and keeps its heartbeat but sends no samples (a sensor
@@ -18,7 +18,7 @@ class SimSensorNode final : public SimNode {
 
  private:
   can::NetworkLayout layout_;
-  World& world_;
+  Subject& world_;
   int sequence_ = 0;
   std::uint64_t samples_ = 0;
   bool sampling_ = true;

@@ -10,7 +10,7 @@ namespace co = can::canopen;
 namespace st = can::stim;
 
 SimStimulatorNode::SimStimulatorNode(can::CanEndpoint& endpoint, const can::NetworkLayout& layout,
-                                     World& world)
+                                     Subject& world)
     : SimNode(endpoint, layout.stimulator, layout.heartbeat_period, "stimulator"),
       layout_(layout),
       world_(world),

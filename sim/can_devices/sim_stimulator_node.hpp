@@ -16,7 +16,7 @@ namespace stance::sim::can_devices {
 
 class SimStimulatorNode final : public SimNode {
  public:
-  SimStimulatorNode(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, World& world);
+  SimStimulatorNode(can::CanEndpoint& endpoint, const can::NetworkLayout& layout, Subject& world);
 
   void on_sync(Nanos now);
   void inject_channel_error(int channel, ChannelState state, Nanos now);
@@ -42,7 +42,7 @@ class SimStimulatorNode final : public SimNode {
   void deliver_all_zero(Nanos now);
 
   can::NetworkLayout layout_;
-  World& world_;
+  Subject& world_;
   StimKeepAlive keepalive_;
   std::vector<bool> has_muscle_;                  // index channel - 1
   std::vector<can::stim::ChannelSetting> command_;  // last commanded

@@ -11,7 +11,7 @@ namespace stance::sim::faults {
 class SimEstopButton final : public drivers::EstopInput {
  public:
   // Both must outlive the button.
-  SimEstopButton(const FaultInjector& injector, const World& world)
+  SimEstopButton(const FaultInjector& injector, const Subject& world)
       : injector_(injector), world_(world) {}
   std::string_view device_name() const override { return "sim_estop_button"; }
 
@@ -20,7 +20,7 @@ class SimEstopButton final : public drivers::EstopInput {
 
  private:
   const FaultInjector& injector_;
-  const World& world_;
+  const Subject& world_;
 };
 
 }  // namespace stance::sim::faults

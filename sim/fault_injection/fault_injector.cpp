@@ -58,7 +58,7 @@ FaultInjector::FaultInjector(std::vector<FaultSpec> faults, std::uint64_t seed)
   }
 }
 
-void FaultInjector::install(drivers::DriverSet& set, World& world) {
+void FaultInjector::install(drivers::DriverSet& set, Subject& world) {
   if (installed_) throw std::logic_error("fault injection: install() called twice");
   // Check everything before changing anything.
   require_simulated<SimStimulator>(set.stimulator, "stimulator");

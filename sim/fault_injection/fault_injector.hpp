@@ -41,7 +41,7 @@ class FaultInjector {
   // simulated one made for `world` (sim::make_sim_drivers) and not yet configured; otherwise
   // InjectionRefused (not simulated) or std::logic_error (already configured), and `set` is
   // unchanged. Throws std::invalid_argument for a channel the profile does not have. Call once.
-  void install(drivers::DriverSet& set, World& world);
+  void install(drivers::DriverSet& set, Subject& world);
 
   // The control loop misses its ticks while a control_loop stall is active.
   bool loop_stalled(Nanos t) const;

@@ -21,7 +21,7 @@ std::vector<FaultSpec> specs_of(const std::vector<ScheduledFault>& faults, Targe
 
 // --- stimulator ---------------------------------------------------------------------------
 
-FaultyStimulator::FaultyStimulator(std::unique_ptr<drivers::Stimulator> inner, World& world,
+FaultyStimulator::FaultyStimulator(std::unique_ptr<drivers::Stimulator> inner, Subject& world,
                                    const std::vector<ScheduledFault>& faults)
     : Decorated(std::move(inner)),
       world_(world),
@@ -89,7 +89,7 @@ drivers::IoResult FaultyStimulator::do_read(StimulatorStatus& status) {
 // --- actuator -----------------------------------------------------------------------------
 
 FaultyActuator::FaultyActuator(std::unique_ptr<drivers::PerturbationActuator> inner,
-                               const World& world, const std::vector<ScheduledFault>& faults)
+                               const Subject& world, const std::vector<ScheduledFault>& faults)
     : Decorated(std::move(inner)),
       world_(world),
       faults_(specs_of(faults, TargetDevice::actuator, {Mode::fault})) {

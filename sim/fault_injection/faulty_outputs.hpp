@@ -31,7 +31,7 @@ namespace stance::sim::faults {
 class FaultyStimulator final : public Decorated<drivers::Stimulator> {
  public:
   // `world` receives the failed channels' zero output; only stimulator faults are used.
-  FaultyStimulator(std::unique_ptr<drivers::Stimulator> inner, World& world,
+  FaultyStimulator(std::unique_ptr<drivers::Stimulator> inner, Subject& world,
                    const std::vector<ScheduledFault>& faults);
 
   // The last command the stimulator was given (the interlock's output), for the scenario
@@ -47,14 +47,14 @@ class FaultyStimulator final : public Decorated<drivers::Stimulator> {
     return !spec.target.channel || *spec.target.channel == channel;
   }
 
-  World& world_;
+  Subject& world_;
   std::vector<FaultSpec> faults_;
   std::optional<safety::SafeStimCommand> last_command_;
 };
 
 class FaultyActuator final : public Decorated<drivers::PerturbationActuator> {
  public:
-  FaultyActuator(std::unique_ptr<drivers::PerturbationActuator> inner, const World& world,
+  FaultyActuator(std::unique_ptr<drivers::PerturbationActuator> inner, const Subject& world,
                  const std::vector<ScheduledFault>& faults);
 
  protected:
@@ -68,7 +68,7 @@ class FaultyActuator final : public Decorated<drivers::PerturbationActuator> {
     FaultSpec spec;
     bool engaged = false;
   };
-  const World& world_;
+  const Subject& world_;
   std::vector<FaultSpec> faults_;  // `fault` mode
   std::vector<StuckPull> stuck_;
 };

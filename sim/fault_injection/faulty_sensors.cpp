@@ -44,7 +44,7 @@ FaultyForcePlates::Plate FaultyForcePlates::make_plate(TargetDevice device,
 }
 
 FaultyForcePlates::FaultyForcePlates(std::unique_ptr<drivers::ForcePlates> inner,
-                                     const World& world, const std::vector<ScheduledFault>& faults)
+                                     const Subject& world, const std::vector<ScheduledFault>& faults)
     : Decorated(std::move(inner)),
       world_(world),
       left_(make_plate(TargetDevice::force_plate_left, faults)),
@@ -96,7 +96,7 @@ std::vector<ValueFaults::Entry> walker_entries(const std::vector<ScheduledFault>
 }  // namespace
 
 FaultyWalkerHandles::FaultyWalkerHandles(std::unique_ptr<drivers::WalkerHandles> inner,
-                                         const World& world,
+                                         const Subject& world,
                                          const std::vector<ScheduledFault>& faults)
     : Decorated(std::move(inner)),
       world_(world),
@@ -139,7 +139,7 @@ std::vector<ValueFaults::Entry> joint_entries(const std::vector<ScheduledFault>&
 }  // namespace
 
 FaultyJointSensors::FaultyJointSensors(std::unique_ptr<drivers::JointSensors> inner,
-                                       const World& world,
+                                       const Subject& world,
                                        const std::vector<ScheduledFault>& faults)
     : Decorated(std::move(inner)),
       world_(world),

@@ -20,7 +20,7 @@ namespace stance::sim::faults {
 class FaultyForcePlates final : public Decorated<drivers::ForcePlates> {
  public:
   // `faults` may hold faults of any device; only force_plate.left/right ones are used.
-  FaultyForcePlates(std::unique_ptr<drivers::ForcePlates> inner, const World& world,
+  FaultyForcePlates(std::unique_ptr<drivers::ForcePlates> inner, const Subject& world,
                     const std::vector<ScheduledFault>& faults);
 
  protected:
@@ -36,21 +36,21 @@ class FaultyForcePlates final : public Decorated<drivers::ForcePlates> {
   static Plate make_plate(TargetDevice device, const std::vector<ScheduledFault>& faults);
   static bool pass_plate(Plate& plate, Nanos now, const PlateSample& fresh);
 
-  const World& world_;
+  const Subject& world_;
   Plate left_, right_;
 };
 
 // Both handles are one sample: `walker` faults hit both, walker.left / walker.right one.
 class FaultyWalkerHandles final : public Decorated<drivers::WalkerHandles> {
  public:
-  FaultyWalkerHandles(std::unique_ptr<drivers::WalkerHandles> inner, const World& world,
+  FaultyWalkerHandles(std::unique_ptr<drivers::WalkerHandles> inner, const Subject& world,
                       const std::vector<ScheduledFault>& faults);
 
  protected:
   drivers::IoResult do_read(WalkerSample& sample) override;
 
  private:
-  const World& world_;
+  const Subject& world_;
   SampleGate<WalkerSample> gate_;
   ValueFaults values_;  // [left x y z, right x y z]
 };
@@ -58,14 +58,14 @@ class FaultyWalkerHandles final : public Decorated<drivers::WalkerHandles> {
 // Value faults change joint angles (rad); stuck and nan also freeze or blank the velocity.
 class FaultyJointSensors final : public Decorated<drivers::JointSensors> {
  public:
-  FaultyJointSensors(std::unique_ptr<drivers::JointSensors> inner, const World& world,
+  FaultyJointSensors(std::unique_ptr<drivers::JointSensors> inner, const Subject& world,
                      const std::vector<ScheduledFault>& faults);
 
  protected:
   drivers::IoResult do_read(JointSample& sample) override;
 
  private:
-  const World& world_;
+  const Subject& world_;
   SampleGate<JointSample> gate_;
   ValueFaults values_;  // [9 angles, 9 velocities]
 };
