@@ -115,6 +115,10 @@ class Subject {
   // error (a fault of the simulated subject, not a crash). Rung 1 never sets it.
   virtual const std::optional<std::string>& engine_fault() const = 0;
 
+  // The engine's model as text, for a run's provenance (rung 2: the MJCF generated from the
+  // profile); empty for rung 1, whose model is the code at this version.
+  virtual std::string engine_model() const { return {}; }
+
   virtual const Truth& truth() const = 0;
   virtual double walker_force_n() const = 0;  // magnitude of the walker's resultant
   virtual const config::Profile& profile() const = 0;
