@@ -54,7 +54,7 @@ set(STANCE_CONFIG_DIR "${PROJECT_SOURCE_DIR}/config")
 enable_testing()
 
 # Rooms of design.md, in dependency order.
-foreach(room core config control safety states protocol drivers drivers/socketcan sim sim/fault_injection sim/can_devices telemetry app design tests bench)
+foreach(room core config control safety states protocol drivers drivers/socketcan sim sim/mujoco sim/fault_injection sim/can_devices telemetry app design tests bench)
   if(room STREQUAL "bench" AND NOT STANCE_BENCHMARKS)
     continue()
   endif()

@@ -22,7 +22,7 @@ add_library(stance_app STATIC
   trial_command.cpp
   trial_runner.cpp)
 target_link_libraries(stance_app PUBLIC
-  stance_sim stance_states stance_control stance_safety stance_safety_config stance_safety_watchdog_thread
+  stance_sim stance_subjects stance_states stance_control stance_safety stance_safety_config stance_safety_watchdog_thread
   stance_protocol stance_config
   stance_drivers stance_core fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   stance_warnings)

@@ -13,7 +13,6 @@ add_library(stance_sim STATIC
   noise.cpp
   sagittal.cpp
   sim_drivers.cpp
-  make_subject.cpp
   subject.cpp
   upper_extremity.cpp
   world.cpp

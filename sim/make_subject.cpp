@@ -1,7 +1,6 @@
 #include "sim/make_subject.hpp"
 
-#include <stdexcept>
-
+#include "sim/mujoco/mujoco_subject.hpp"
 #include "sim/world.hpp"
 
 namespace stance::sim {
@@ -9,10 +8,9 @@ namespace stance::sim {
 std::unique_ptr<Subject> make_subject(const config::Profile& profile, const SimOptions& options) {
   switch (options.model) {
     case SubjectModel::two_plane: return std::make_unique<World>(profile, options);
-    case SubjectModel::three_d: break;
+    case SubjectModel::three_d: return std::make_unique<MujocoSubject>(profile, options);
   }
-  throw std::invalid_argument("simulated subject: model '" +
-                              std::string(to_string(options.model)) + "' is not available");
+  return std::make_unique<World>(profile, options);
 }
 
 }  // namespace stance::sim

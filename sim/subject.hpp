@@ -42,6 +42,13 @@ struct SimOptions {
   SubjectModel model = SubjectModel::two_plane;
 };
 
+// The physics step for the options; throws std::invalid_argument for a physics rate outside
+// 200 Hz - 100 kHz or a noise scale that is negative or not finite.
+Nanos physics_step_of(const SimOptions& options);
+// What both rungs need of a profile (a base of support of >= 3 vertices, the left plate left
+// of the right); throws std::invalid_argument naming it.
+void check_subject_profile(const config::Profile& profile);
+
 enum class SubjectPhase : std::uint8_t { seated, rising, standing, lowering, fallen };
 std::string_view to_string(SubjectPhase p);
 
@@ -66,6 +73,12 @@ struct Truth {
   Vec3 walker_force_n{};     // resultant the walker exerts on the subject
   Vec2 pull_force_n{};       // the actuator's force on the subject
 };
+
+// Fall limits both rungs use; the reasons are the strings in Truth::fall_reason.
+namespace fall {
+constexpr double kAnkleLimitRad = 0.349;  // 20 deg of leg lean either way
+constexpr double kTrunkLimitRad = 0.785;  // 45 deg of HAT pitch either way
+}  // namespace fall
 
 class Subject {
  public:

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/units.hpp"
+#include "sim/subject_noise.hpp"
 #include "sim/world_dynamics.hpp"
 
 namespace stance::sim {
@@ -18,37 +19,14 @@ constexpr std::size_t kL = static_cast<std::size_t>(Side::left);
 // the upright centre-of-mass height, on the HAT just above the hips.
 double waist_above_hip(const Anthropometry& a) { return a.upright_com_z() - a.hip_z; }
 
-Nanos physics_step_of(const SimOptions& o) {
-  if (!(o.physics_rate_hz >= 200.0 && o.physics_rate_hz <= 100000.0)) {
-    throw std::invalid_argument("simulated subject: physics_rate_hz = " +
-                                std::to_string(o.physics_rate_hz) +
-                                " is outside 200 Hz - 100 kHz");
-  }
-  if (!(o.sensor_noise_scale >= 0.0) || !(o.postural_noise_scale >= 0.0) ||
-      !std::isfinite(o.sensor_noise_scale) || !std::isfinite(o.postural_noise_scale)) {
-    throw std::invalid_argument("simulated subject: noise scales must be finite and >= 0");
-  }
-  return static_cast<Nanos>(std::llround(1e9 / o.physics_rate_hz));
-}
-
 const Anthropometry& checked_body(const config::Profile& p, const Anthropometry& a) {
-  if (p.base_of_support_mm.size() < 3) {
-    throw std::invalid_argument("simulated subject: base_of_support needs >= 3 vertices");
-  }
-  if (!(p.plates.left_center_m.y > p.plates.right_center_m.y)) {
-    throw std::invalid_argument(
-        "simulated subject: the left plate centre must be left of (y greater than) the right");
-  }
+  check_subject_profile(p);
   return a;
 }
 
-// The internal postural disturbance (seed 002 §II): uniform noise held 0.1 s, 5 Hz first-order
-// low pass. Gain 1.15 N*m makes its extremes ~+-2 N*m at the ankles, seed 002's figure. The
-// hip and the coronal plane get noise of the same kind; their sizes are our assumption (half
-// at the hip, the same in the coronal plane).
-constexpr double kAnkleNoiseNm = 1.15;
-constexpr double kHipNoiseNm = 0.6;
-constexpr double kCoronalNoiseNm = 1.15;
+using noise::kAnkleNoiseNm;
+using noise::kCoronalNoiseNm;
+using noise::kHipNoiseNm;
 
 }  // namespace
 
@@ -69,11 +47,11 @@ World::World(const config::Profile& profile, const SimOptions& options)
                  waist_above_hip(body_)),
       knee_model_(body_, KneeParams{}),
       ue_(upper_extremity_params(profile.upper_extremity), body_.weight_n(), dt_s_),
-      ankle_noise_(derive_seed(options.seed, 1), kAnkleNoiseNm * options.postural_noise_scale),
-      hip_noise_(derive_seed(options.seed, 2), kHipNoiseNm * options.postural_noise_scale),
-      coronal_noise_(derive_seed(options.seed, 3),
+      ankle_noise_(derive_seed(options.seed, noise::kAnkleStream), kAnkleNoiseNm * options.postural_noise_scale),
+      hip_noise_(derive_seed(options.seed, noise::kHipStream), kHipNoiseNm * options.postural_noise_scale),
+      coronal_noise_(derive_seed(options.seed, noise::kCoronalStream),
                      kCoronalNoiseNm * options.postural_noise_scale),
-      sensor_rng_(derive_seed(options.seed, 4)) {
+      sensor_rng_(derive_seed(options.seed, noise::kSensorStream)) {
   for (const Vec2& v : profile.base_of_support_mm) {
     base_of_support_m_.push_back({mm_to_m(v.x), mm_to_m(v.y)});
   }

@@ -42,12 +42,6 @@
 
 namespace stance::sim {
 
-// Why a standing subject fell; also the strings in Truth::fall_reason.
-namespace fall {
-constexpr double kAnkleLimitRad = 0.349;  // 20 deg of leg lean either way
-constexpr double kTrunkLimitRad = 0.785;  // 45 deg of HAT pitch either way
-}  // namespace fall
-
 class World final : public Subject {
  public:
   // Copies the profile. Throws std::invalid_argument naming what is wrong with the profile or

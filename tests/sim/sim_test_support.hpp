@@ -11,6 +11,7 @@
 #include "config/load.hpp"
 #include "core/sensors.hpp"
 #include "safety/safe_stim_command.hpp"
+#include "sim/subject.hpp"
 #include "sim/world.hpp"
 
 namespace stance::sim::test {
@@ -47,7 +48,7 @@ inline SimOptions quiet_options(std::uint64_t seed = 1) {
 
 // Holds `stim` from t = 0 (re-sent every 10 ms, like a 100 Hz control loop), rises over 3 s
 // and advances to `until`.
-inline void stand(World& w, const std::vector<safety::ChannelCommand>& stim, Nanos until) {
+inline void stand(Subject& w, const std::vector<safety::ChannelCommand>& stim, Nanos until) {
   w.apply_stimulation(stim);
   w.begin_rise(w.now(), from_seconds(3.0));
   while (w.now() < until) {

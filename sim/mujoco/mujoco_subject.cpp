@@ -1,0 +1,535 @@
+#include "sim/mujoco/mujoco_subject.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "core/units.hpp"
+#include "sim/joint_moments.hpp"
+#include "sim/mujoco/engine_messages.hpp"
+#include "sim/subject_noise.hpp"
+
+namespace stance::sim {
+
+namespace {
+
+using mujoco::Hinge;
+using mujoco::kHingeCount;
+constexpr std::size_t kR = static_cast<std::size_t>(Side::right);
+constexpr std::size_t kL = static_cast<std::size_t>(Side::left);
+constexpr std::size_t h_(Hinge h) { return static_cast<std::size_t>(h); }
+constexpr std::size_t j_(Joint j) { return static_cast<std::size_t>(j); }
+constexpr std::size_t d_(MuscleDof d) { return static_cast<std::size_t>(d); }
+
+struct LegHinges {
+  Hinge hip_flexion, hip_abduction, hip_rotation, knee, ankle_pf, ankle_inv;
+};
+constexpr std::array<LegHinges, 2> kLeg{{
+    {Hinge::r_hip_flexion, Hinge::r_hip_abduction, Hinge::r_hip_internal_rotation,
+     Hinge::r_knee_flexion, Hinge::r_ankle_plantarflexion, Hinge::r_ankle_inversion},
+    {Hinge::l_hip_flexion, Hinge::l_hip_abduction, Hinge::l_hip_internal_rotation,
+     Hinge::l_knee_flexion, Hinge::l_ankle_plantarflexion, Hinge::l_ankle_inversion},
+}};
+
+// Linear passive stiffness where rung 1 has no DOF (assumed; N*m/rad, order of magnitude of
+// in-vivo passive joint stiffness near neutral): the lumbar spine in flexion/extension and
+// lateral bend 150, in axial rotation 100 (the osteoligamentous lumbar spine with the trunk's
+// passive tissues; seed 000 §II.A's trunk model, its ref [24], is not given numerically); the
+// hip rotators 20. The lumbar value exceeds the head-arms-trunk's gravitational stiffness
+// (~34 kg x 9.81 x 0.3 m ~ 100 N*m/rad for S1), so the trunk does not fold on its own when the
+// erector spinae are off; the engine's joint damping (2 N*m*s/rad, mjcf_model.cpp) adds to it.
+constexpr double kLumbarSagittalK = 150.0;
+constexpr double kLumbarLateralK = 150.0;
+constexpr double kLumbarAxialK = 100.0;
+constexpr double kHipRotationK = 20.0;
+
+// The lumbar spine's end-range stop in extension (assumed, as rung 1's hip stop in
+// sim/joint_moments.cpp, whose lumbar spine is lumped into the hip): 2 (e^u - 1 - u) N*m with
+// u = extension / 0.03 rad, stiff from neutral on: seed 001 §1 describes maximal hip and trunk
+// extensor stimulation giving "the nominal upright posture with the head, trunk, pelvis and
+// legs aligned vertically", not a backward fold. Value and slope are zero at neutral.
+double lumbar_extension_stop(double extension_rad) {
+  if (extension_rad <= 0.0) return 0.0;
+  const double u = extension_rad / 0.03;
+  return 2.0 * (std::exp(u) - 1.0 - u);
+}
+
+// Steps the welds get to take the load at release (50 ms at 1 kHz: the welds' time constant is
+// 2 ms).
+constexpr int kWeldSettleSteps = 50;
+
+// Fall limits as rung 1's (sim/world.hpp fall::), plus the knee: rung 1's knee collapses past
+// 15 deg of flexion (sim/knee.hpp).
+constexpr double kKneeCollapseRad = 15.0 * std::numbers::pi / 180.0;
+// A weld that has let its foot move this far is no longer a foot on a plate.
+constexpr double kWeldDriftLimitM = 0.005;
+
+// Engine warnings that mean the state can no longer be trusted.
+constexpr std::array<std::pair<int, const char*>, 5> kFatalWarnings{{
+    {mjWARN_INERTIA, "near-singular inertia matrix"},
+    {mjWARN_CNSTRFULL, "constraint buffer full"},
+    {mjWARN_BADQPOS, "bad number in qpos"},
+    {mjWARN_BADQVEL, "bad number in qvel"},
+    {mjWARN_BADQACC, "bad number in qacc"},
+}};
+
+mjModel* load_model(const std::string& mjcf) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "subject.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(mjcf.size())) != 0) {
+    throw std::runtime_error("3-D subject: MuJoCo's virtual file system refused the model");
+  }
+  const int index = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[index], mjcf.data(), mjcf.size());
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteFileVFS(vfs.get(), name);
+  if (m == nullptr) {
+    throw std::invalid_argument(std::string("3-D subject: MuJoCo refused the generated model: ") +
+                                error);
+  }
+  return m;
+}
+
+int id_of(const mjModel* m, int type, std::string_view name) {
+  const int id = mj_name2id(m, type, std::string(name).c_str());
+  if (id < 0) throw std::logic_error("3-D subject: the model has no '" + std::string(name) + "'");
+  return id;
+}
+
+std::string fixed(double v, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+MujocoSubject::MujocoSubject(const config::Profile& profile, const SimOptions& options)
+    : profile_(profile),
+      options_(options),
+      segments_(mujoco::segment_parameters_from(profile.subject.mass_kg, profile.subject.height_m)),
+      dt_ns_(physics_step_of(options)),
+      dt_s_(to_seconds(dt_ns_)),
+      muscles_(profile.muscles,
+               [&] {
+                 MuscleParams p;
+                 p.fatigue = options.fatigue;
+                 return p;
+               }()),
+      ue_(upper_extremity_params(profile.upper_extremity), segments_.weight_n(), dt_s_),
+      ankle_noise_(derive_seed(options.seed, noise::kAnkleStream),
+                   noise::kAnkleNoiseNm * options.postural_noise_scale),
+      hip_noise_(derive_seed(options.seed, noise::kHipStream),
+                 noise::kHipNoiseNm * options.postural_noise_scale),
+      coronal_noise_(derive_seed(options.seed, noise::kCoronalStream),
+                     noise::kCoronalNoiseNm * options.postural_noise_scale),
+      sensor_rng_(derive_seed(options.seed, noise::kSensorStream)) {
+  check_subject_profile(profile);
+  mujoco::install_engine_message_handlers();
+  mjcf_ = mujoco::mjcf_for(profile, segments_, dt_s_);
+  model_ = load_model(mjcf_);
+  data_ = mj_makeData(model_);
+  if (data_ == nullptr) {
+    mj_deleteModel(model_);
+    throw std::runtime_error("3-D subject: MuJoCo could not allocate its data");
+  }
+  for (std::size_t h = 0; h < kHingeCount; ++h) {
+    const int jnt = id_of(model_, mjOBJ_JOINT, mujoco::hinge_info(static_cast<Hinge>(h)).name);
+    qpos_adr_[h] = model_->jnt_qposadr[jnt];
+    dof_adr_[h] = model_->jnt_dofadr[jnt];
+  }
+  pelvis_body_ = id_of(model_, mjOBJ_BODY, "pelvis");
+  hat_body_ = id_of(model_, mjOBJ_BODY, "hat");
+  shoulder_site_ = id_of(model_, mjOBJ_SITE, "shoulders");
+  foot_body_ = {id_of(model_, mjOBJ_BODY, "r_foot"), id_of(model_, mjOBJ_BODY, "l_foot")};
+  weld_id_ = {id_of(model_, mjOBJ_EQUALITY, "r_foot_on_plate"),
+              id_of(model_, mjOBJ_EQUALITY, "l_foot_on_plate")};
+  weld_wrench_ = std::make_unique<mujoco::WeldWrench>(model_, pelvis_body_);
+
+  // The belt sits at the upright centre-of-mass height (seed 001 §2.6.2: "close to the
+  // center of mass"), as in rung 1.
+  mj_forward(model_, data_);
+  standing_com_ = com();
+  standing_shoulders_ = shoulders();
+  waist_above_pelvis_ = standing_com_.z - segments_.hip_z;
+  for (const Vec2& v : profile.base_of_support_mm) {
+    base_of_support_m_.push_back({mm_to_m(v.x), mm_to_m(v.y)});
+  }
+  if (const std::size_t erect = profile.erect_index(); erect < profile.postures.size()) {
+    target_mm_ = {profile.postures[erect].target_x_mm, profile.postures[erect].target_y_mm};
+  }
+  show(canonical_pose(0.0));
+  update_truth();
+}
+
+MujocoSubject::~MujocoSubject() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+double MujocoSubject::hinge_angle(Hinge h) const { return data_->qpos[qpos_adr_[h_(h)]]; }
+double MujocoSubject::hinge_rate(Hinge h) const { return data_->qvel[dof_adr_[h_(h)]]; }
+double MujocoSubject::muscle_moment(Hinge h) const { return muscle_moment_[h_(h)]; }
+
+void MujocoSubject::advance_to(Nanos t) {
+  while (physics_time_ + dt_ns_ <= t) {
+    physics_time_ += dt_ns_;
+    step(physics_time_);
+  }
+  if (t > now_) now_ = t;
+}
+
+void MujocoSubject::set_posture_target_mm(Vec2 target_mm) {
+  if (!std::isfinite(target_mm.x) || !std::isfinite(target_mm.y)) {
+    throw std::invalid_argument("simulated subject: posture target must be finite");
+  }
+  target_mm_ = target_mm;
+}
+
+bool MujocoSubject::start_pull(const PullProfile& pull) { return actuator_.start(now_, pull); }
+
+void MujocoSubject::apply_stimulation(const std::vector<safety::ChannelCommand>& channels) {
+  for (const safety::ChannelCommand& c : channels) {
+    if (muscles_.index_of_channel(c.channel) == muscles_.size()) {
+      throw std::invalid_argument("simulated stimulator: channel " + std::to_string(c.channel) +
+                                  " is not in the profile");
+    }
+    if (c.pw_us < 0 || !(c.amplitude_ma >= 0.0) || !std::isfinite(c.amplitude_ma)) {
+      throw std::invalid_argument("simulated stimulator: channel " + std::to_string(c.channel) +
+                                  ": PW " + std::to_string(c.pw_us) + " us / amplitude " +
+                                  std::to_string(c.amplitude_ma) +
+                                  " mA is negative or not finite");
+    }
+  }
+  for (const safety::ChannelCommand& c : channels) {
+    muscles_.command(c.channel, c.pw_us, c.amplitude_ma, now_);
+  }
+}
+
+double MujocoSubject::walker_force_n() const {
+  return std::sqrt(walker_force_.x * walker_force_.x + walker_force_.y * walker_force_.y +
+                   walker_force_.z * walker_force_.z);
+}
+
+void MujocoSubject::begin_rise(Nanos now, Nanos duration) {
+  advance_to(now);
+  if (duration <= 0) {
+    throw std::invalid_argument("begin_rise: duration must be > 0 ns, got " +
+                                std::to_string(duration));
+  }
+  if (phase_ == SubjectPhase::fallen) {
+    throw std::logic_error("begin_rise: the subject fell; seat them first (begin_sit)");
+  }
+  if (phase_ == SubjectPhase::rising || phase_ == SubjectPhase::standing) return;
+  transfer_from_ = phase_ == SubjectPhase::lowering ? shown_ : canonical_pose(0.0);
+  transfer_start_ = physics_time_;
+  transfer_duration_ = duration;
+  phase_ = SubjectPhase::rising;
+  update_truth();
+}
+
+void MujocoSubject::begin_sit(Nanos now, Nanos duration) {
+  advance_to(now);
+  if (duration <= 0) {
+    throw std::invalid_argument("begin_sit: duration must be > 0 ns, got " +
+                                std::to_string(duration));
+  }
+  if (phase_ == SubjectPhase::seated) return;
+  transfer_from_ = phase_ == SubjectPhase::standing ? dynamic_pose() : shown_;
+  transfer_start_ = physics_time_;
+  transfer_duration_ = duration;
+  phase_ = SubjectPhase::lowering;
+  update_truth();
+}
+
+void MujocoSubject::step(Nanos t) {
+  muscles_.step(t, dt_s_);
+  pull_force_ = actuator_.force(t);
+  switch (phase_) {
+    case SubjectPhase::standing: step_standing(t); break;
+    case SubjectPhase::rising:
+    case SubjectPhase::lowering: step_transfer(t); break;
+    case SubjectPhase::seated:
+    case SubjectPhase::fallen: break;
+  }
+}
+
+void MujocoSubject::step_transfer(Nanos t) {
+  const double s = std::min(
+      1.0, static_cast<double>(t - transfer_start_) / static_cast<double>(transfer_duration_));
+  const double smooth = s * s * (3.0 - 2.0 * s);  // starts and ends at rest, as rung 1
+  const double target = phase_ == SubjectPhase::rising ? 1.0 : 0.0;
+  show(blend(transfer_from_, canonical_pose(target), smooth));
+  if (t >= transfer_start_ + transfer_duration_) {
+    if (phase_ == SubjectPhase::rising) {
+      release();
+      return;
+    }
+    phase_ = SubjectPhase::seated;
+    ue_.reset();
+    show(canonical_pose(0.0));
+  }
+  update_truth();
+}
+
+void MujocoSubject::release() {
+  // From the reference posture at rest; the arms hold it as it was when they took the load.
+  // The welds are soft constraints that carry nothing at zero violation: let them take the
+  // body's weight first, with the joints held in the reference posture (staff steadying the
+  // subject), so that the first free step does not start with a drop into the welds.
+  mj_resetData(model_, data_);
+  for (int i = 0; i < kWeldSettleSteps; ++i) {
+    mj_step(model_, data_);
+    for (std::size_t h = 0; h < kHingeCount; ++h) data_->qpos[qpos_adr_[h]] = 0.0;
+    for (int v = 0; v < model_->nv; ++v) data_->qvel[v] = 0.0;
+  }
+  mj_forward(model_, data_);
+  shoulder_reference_ = shoulders();
+  target_at_release_mm_ = target_mm_;
+  ue_.hold({}, {});
+  phase_ = SubjectPhase::standing;
+  read_ground();
+  update_truth();
+}
+
+void MujocoSubject::step_standing(Nanos t) {
+  mj_step1(model_, data_);
+  apply_forces();
+  mj_step2(model_, data_);
+  if (check_engine(t)) return;
+  read_ground();
+  update_truth();
+  check_falls(t);
+}
+
+void MujocoSubject::apply_forces() {
+  // Muscles: the shared table's moments (sim/muscle_table.cpp) at this state's joint angles,
+  // each positive in its DOF's sense, onto the hinges whose positive sense they match.
+  JointKinematics k;
+  const double lumbar_flexion = hinge_angle(Hinge::lumbar_flexion);
+  const double lumbar_flexion_rate = hinge_rate(Hinge::lumbar_flexion);
+  const double bend_left = hinge_angle(Hinge::lumbar_bend_left);
+  const double bend_left_rate = hinge_rate(Hinge::lumbar_bend_left);
+  for (std::size_t s = 0; s < 2; ++s) {
+    const LegHinges& leg = kLeg[s];
+    auto& a = k.angle[s];
+    auto& r = k.rate[s];
+    a[d_(MuscleDof::ankle_pf)] = hinge_angle(leg.ankle_pf);
+    r[d_(MuscleDof::ankle_pf)] = hinge_rate(leg.ankle_pf);
+    a[d_(MuscleDof::knee_ext)] = -hinge_angle(leg.knee);
+    r[d_(MuscleDof::knee_ext)] = -hinge_rate(leg.knee);
+    a[d_(MuscleDof::hip_ext)] = -hinge_angle(leg.hip_flexion);
+    r[d_(MuscleDof::hip_ext)] = -hinge_rate(leg.hip_flexion);
+    a[d_(MuscleDof::trunk_ext)] = -lumbar_flexion;
+    r[d_(MuscleDof::trunk_ext)] = -lumbar_flexion_rate;
+    a[d_(MuscleDof::hip_abd)] = hinge_angle(leg.hip_abduction);
+    r[d_(MuscleDof::hip_abd)] = hinge_rate(leg.hip_abduction);
+    // Quadratus lumborum bends the trunk toward its own side.
+    const double toward = s == kL ? 1.0 : -1.0;
+    a[d_(MuscleDof::trunk_lateral)] = toward * bend_left;
+    r[d_(MuscleDof::trunk_lateral)] = toward * bend_left_rate;
+  }
+  JointMoments m;
+  add_muscle_moments(muscles_, k, m);
+  muscle_moment_.fill(0.0);
+  for (std::size_t s = 0; s < 2; ++s) {
+    const Side side = static_cast<Side>(s);
+    const LegHinges& leg = kLeg[s];
+    muscle_moment_[h_(leg.ankle_pf)] = m.at(side, MuscleDof::ankle_pf);
+    muscle_moment_[h_(leg.knee)] = -m.at(side, MuscleDof::knee_ext);
+    muscle_moment_[h_(leg.hip_flexion)] = -m.at(side, MuscleDof::hip_ext);
+    muscle_moment_[h_(leg.hip_abduction)] = m.at(side, MuscleDof::hip_abd);
+    muscle_moment_[h_(Hinge::lumbar_flexion)] -= m.at(side, MuscleDof::trunk_ext);
+    muscle_moment_[h_(Hinge::lumbar_bend_left)] +=
+        (s == kL ? 1.0 : -1.0) * m.at(side, MuscleDof::trunk_lateral);
+  }
+  for (std::size_t h = 0; h < kHingeCount; ++h) data_->ctrl[h] = muscle_moment_[h];
+
+  // Passive moments (rung 1's, sim/joint_moments.hpp) and the postural noise (rung 1's split:
+  // half the ankle noise at each ankle, on the leg forward; half the hip noise at each hip,
+  // flexing; the coronal noise an ab/adductor imbalance between the hips).
+  double* q = data_->qfrc_applied;
+  std::memset(q, 0, sizeof(double) * static_cast<std::size_t>(model_->nv));
+  const double ankle_noise = ankle_noise_.step(dt_s_);
+  const double hip_noise = hip_noise_.step(dt_s_);
+  const double coronal_noise = coronal_noise_.step(dt_s_);
+  const auto add = [&](Hinge h, double v) { q[dof_adr_[h_(h)]] += v; };
+  for (std::size_t s = 0; s < 2; ++s) {
+    const LegHinges& leg = kLeg[s];
+    add(leg.ankle_pf, passive_ankle_pf(hinge_angle(leg.ankle_pf), hinge_rate(leg.ankle_pf)) -
+                          0.5 * ankle_noise);
+    add(leg.knee, passive_knee_flexion_change(hinge_angle(leg.knee)));
+    add(leg.hip_flexion,
+        -passive_hip_ext(-hinge_angle(leg.hip_flexion), -hinge_rate(leg.hip_flexion)) +
+            0.5 * hip_noise);
+    add(leg.hip_abduction,
+        passive_hip_abd(hinge_angle(leg.hip_abduction), hinge_rate(leg.hip_abduction)) +
+            (s == kL ? -0.5 : 0.5) * coronal_noise);
+    add(leg.ankle_inv,
+        passive_ankle_coronal(hinge_angle(leg.ankle_inv), hinge_rate(leg.ankle_inv)));
+    add(leg.hip_rotation, -kHipRotationK * hinge_angle(leg.hip_rotation));
+  }
+  add(Hinge::lumbar_flexion, -kLumbarSagittalK * lumbar_flexion +
+                                 lumbar_extension_stop(-lumbar_flexion));
+  add(Hinge::lumbar_bend_left, -kLumbarLateralK * bend_left);
+  add(Hinge::lumbar_rotation_left, -kLumbarAxialK * hinge_angle(Hinge::lumbar_rotation_left));
+
+  // The arms on the walker (sim/upper_extremity.hpp) at the shoulders. Their reference is the
+  // reference posture the subject rose into (upright, qpos0), moved with the display's target
+  // as rung 1 moves its reference (a target shift scaled from the centre of mass's height to
+  // the shoulders'); the integral acts on the displayed CoP's offset from the target. Rung 1
+  // instead solves the static posture the stimulation holds with the CoP on the target; the
+  // 3-D model has no cheap static solve, so here the arms hold the upright posture and the
+  // muscles' preference shows as steady arm force.
+  walker_force_ = {};
+  if (options_.walker) {
+    const Vec3 p = shoulders();
+    const Vec3 v = shoulder_velocity();
+    const double shift_x = mm_to_m(target_mm_.x - target_at_release_mm_.x);
+    const double shift_y = mm_to_m(target_mm_.y - target_at_release_mm_.y);
+    const double ratio = (segments_.shoulder_z - segments_.ankle_z) /
+                         (standing_com_.z - segments_.ankle_z);
+    const Vec2 error{p.x - shoulder_reference_.x - shift_x * ratio,
+                     p.y - shoulder_reference_.y - shift_y * ratio};
+    const Vec2 cop_error{(cop_m_.x - mm_to_m(target_mm_.x)) * ratio,
+                         (cop_m_.y - mm_to_m(target_mm_.y)) * ratio};
+    const Vec2 f = ue_.step(error, {v.x, v.y}, cop_error);
+    walker_force_ = {f.x, f.y, ue_.support_n()};
+    const double force[3] = {walker_force_.x, walker_force_.y, walker_force_.z};
+    const double torque[3] = {0.0, 0.0, 0.0};
+    const double point[3] = {p.x, p.y, p.z};
+    mj_applyFT(model_, data_, force, torque, point, hat_body_, q);
+  }
+  if (pull_force_.x != 0.0 || pull_force_.y != 0.0) {
+    const double* r = data_->xmat + 9 * pelvis_body_;
+    const double* c = data_->xpos + 3 * pelvis_body_;
+    const double point[3] = {c[0] + r[2] * waist_above_pelvis_, c[1] + r[5] * waist_above_pelvis_,
+                             c[2] + r[8] * waist_above_pelvis_};
+    const double force[3] = {pull_force_.x, pull_force_.y, 0.0};
+    const double torque[3] = {0.0, 0.0, 0.0};
+    mj_applyFT(model_, data_, force, torque, point, pelvis_body_, q);
+  }
+}
+
+void MujocoSubject::read_ground() {
+  const std::array<Vec2, 2> centre{profile_.plates.right_center_m, profile_.plates.left_center_m};
+  double fz = 0.0, x = 0.0, y = 0.0;
+  for (std::size_t s = 0; s < 2; ++s) {
+    foot_wrench_[s] = weld_wrench_->on_foot(model_, data_, weld_id_[s], centre[s]);
+    const Wrench& w = foot_wrench_[s];
+    fz += w.fz;
+    x += centre[s].x * w.fz - w.my;
+    y += centre[s].y * w.fz + w.mx;
+  }
+  // Seed 001 eq 1-2 in the design frame, on the true wrenches.
+  if (fz > 1e-6) cop_m_ = {x / fz, y / fz};
+}
+
+bool MujocoSubject::check_engine(Nanos t) {
+  std::string problem;
+  for (const auto& [warning, what] : kFatalWarnings) {
+    if (data_->warning[warning].number > 0) {
+      problem = std::string(what) + " (" + mujoco::last_engine_message() + ")";
+      break;
+    }
+  }
+  if (problem.empty()) {
+    for (int i = 0; i < model_->nq && problem.empty(); ++i) {
+      if (!std::isfinite(data_->qpos[i])) problem = "the state is not finite";
+    }
+    for (int i = 0; i < model_->nv && problem.empty(); ++i) {
+      if (!std::isfinite(data_->qvel[i])) problem = "the state is not finite";
+    }
+  }
+  if (problem.empty()) {
+    for (int i = 0; i < data_->nefc; ++i) {
+      if (data_->efc_type[i] == mjCNSTR_EQUALITY && i % 6 < 3 &&
+          std::abs(data_->efc_pos[i]) > kWeldDriftLimitM) {
+        problem = "a foot's weld drifted " + fixed(std::abs(data_->efc_pos[i]) * 1000.0, 1) +
+                  " mm (constraint error growing)";
+        break;
+      }
+    }
+  }
+  if (problem.empty()) return false;
+  engine_fault_ = "MuJoCo: " + problem + " at t = " + fixed(to_seconds(t), 3) + " s";
+  fall(t, "engine: " + *engine_fault_);
+  return true;
+}
+
+std::vector<Vec2> MujocoSubject::sole_polygon(std::size_t side) const {
+  const Vec2 c = side == kL ? profile_.plates.left_center_m : profile_.plates.right_center_m;
+  const double back = c.x - segments_.heel_behind_ankle;
+  const double front = back + segments_.foot_length;
+  const double half = 0.5 * segments_.foot_width;
+  return {{back, c.y - half}, {front, c.y - half}, {front, c.y + half}, {back, c.y + half}};
+}
+
+void MujocoSubject::check_falls(Nanos t) {
+  if (phase_ != SubjectPhase::standing) return;
+  const double deg = 180.0 / std::numbers::pi;
+  const Vec3 c = com();
+  if (!inside_polygon(base_of_support_m_, {c.x, c.y})) {
+    fall(t, "centre of mass outside the base of support at (" +
+                std::to_string(std::lround(m_to_mm(c.x))) + ", " +
+                std::to_string(std::lround(m_to_mm(c.y))) + ") mm");
+    return;
+  }
+  const double lean = -0.5 * (hinge_angle(Hinge::r_ankle_plantarflexion) +
+                              hinge_angle(Hinge::l_ankle_plantarflexion));
+  if (std::abs(lean) > fall::kAnkleLimitRad) {
+    fall(t, "ankle beyond 20 deg (leg lean " + std::to_string(std::lround(lean * deg)) + " deg)");
+    return;
+  }
+  if (std::abs(trunk_pitch()) > fall::kTrunkLimitRad) {
+    fall(t, std::string(trunk_pitch() > 0 ? "trunk flexion" : "trunk extension") +
+                " beyond 45 deg (hips collapsed)");
+    return;
+  }
+  const std::array<Vec2, 2> centre{profile_.plates.right_center_m, profile_.plates.left_center_m};
+  for (std::size_t s = 0; s < 2; ++s) {
+    const char* name = s == kL ? "left" : "right";
+    if (hinge_angle(kLeg[s].knee) > kKneeCollapseRad) {
+      fall(t, std::string("knee collapse: ") + name +
+                  " knee flexed past 15 deg (knee extensors too weak to lock it)");
+      return;
+    }
+    const Wrench& w = foot_wrench_[s];
+    if (w.fz <= 0.0) {
+      fall(t, std::string(name) + " foot lifted off its plate");
+      return;
+    }
+    const Vec2 cop{centre[s].x - w.my / w.fz, centre[s].y + w.mx / w.fz};
+    if (!inside_polygon(sole_polygon(s), cop)) {
+      fall(t, std::string(name) + " foot tipped: its CoP (" +
+                  std::to_string(std::lround(m_to_mm(cop.x))) + ", " +
+                  std::to_string(std::lround(m_to_mm(cop.y))) + ") mm left the sole");
+      return;
+    }
+  }
+}
+
+void MujocoSubject::fall(Nanos t, std::string reason) {
+  if (!truth_.fallen) {
+    truth_.fallen = true;
+    truth_.fell_at = t;
+    truth_.fall_reason = std::move(reason);
+  }
+  // Caught by the harness: frozen where it fell, 10 % of body weight on each foot, hands off.
+  StaticPose caught = phase_ == SubjectPhase::standing ? dynamic_pose() : shown_;
+  for (Wrench& w : caught.foot) w = Wrench{0.0, 0.0, 0.1 * segments_.weight_n(), 0.0, 0.0, 0.0};
+  caught.walker = {};
+  phase_ = SubjectPhase::fallen;
+  show(caught);
+  update_truth();
+}
+
+}  // namespace stance::sim

@@ -1,0 +1,178 @@
+#pragma once
+// Rung 2 of design.md's "Simulated subject": the 3-D musculoskeletal model of seed 000
+// (000_cc065218b069bf0a.txt) §II.A on MuJoCo, behind the same sim::Subject interface as rung 1
+// (sim/world.hpp), so that the drivers, the loop, the supervisor and the interlock cannot tell
+// which rung runs.
+//
+// What is shared with rung 1, so the rungs differ in their mechanics only: the muscles
+// (sim/muscle.hpp: PW -> delay -> recruitment -> activation, fatigue), the per-muscle,
+// per-DOF peak moments and moment-angle / moment-velocity factors (sim/muscle_table.cpp, on
+// seed 000 Table I), the passive SCI joint moments (sim/joint_moments.hpp), the arms on the
+// walker (sim/upper_extremity.hpp, seed 000 §II.E), the belt pull (sim/actuator.hpp), the
+// postural and sensor noise (sim/subject_noise.hpp).
+//
+// What is its own: nine rigid segments from de Leva 1996 (segment_parameters.hpp), 15 hinges
+// (mjcf_model.hpp), each foot welded to its plate, Euler at the physics rate. Each physics
+// step is mj_step1 (kinematics and velocities of the present state), then the muscle, passive,
+// arm, pull and noise forces for that state, then mj_step2 (dynamics, constraint forces,
+// integration). The plates read the welds' constraint forces (foot_wrench.hpp): in MuJoCo
+// 2.2.2 a weld's moment read through sensors or cfrc_ext is twice the truth.
+//
+// Sit-to-stand and stand-to-sit are kinematic, as in rung 1: seated, the plates carry the feet
+// and part of the shanks (20 % of body weight); a rise blends the reported pose to the
+// reference posture over its duration and then releases the dynamics from it at rest. A fall
+// is caught by the harness as in rung 1.
+//
+// Engine trouble (a MuJoCo warning, a state that is no longer finite) freezes the subject in
+// the harness and sets engine_fault(): the simulated sensors then report it as their error.
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/profile.hpp"
+#include "sim/actuator.hpp"
+#include "sim/muscle.hpp"
+#include "sim/mujoco/foot_wrench.hpp"
+#include "sim/mujoco/mjcf_model.hpp"
+#include "sim/mujoco/segment_parameters.hpp"
+#include "sim/noise.hpp"
+#include "sim/subject.hpp"
+#include "sim/upper_extremity.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace stance::sim {
+
+class MujocoSubject final : public Subject {
+ public:
+  // Throws std::invalid_argument naming the profile key or option that the 3-D model cannot
+  // build from (see segment_parameters_from; a muscle without a model group; the physics rate
+  // and noise scales as rung 1), or the engine's message if MuJoCo refuses the generated model.
+  MujocoSubject(const config::Profile& profile, const SimOptions& options);
+  ~MujocoSubject() override;
+  MujocoSubject(const MujocoSubject&) = delete;
+  MujocoSubject& operator=(const MujocoSubject&) = delete;
+
+  SubjectModel model() const override { return SubjectModel::three_d; }
+  void advance_to(Nanos t) override;
+  Nanos now() const override { return now_; }
+  Nanos physics_step() const override { return dt_ns_; }
+  void begin_rise(Nanos now, Nanos duration) override;
+  void begin_sit(Nanos now, Nanos duration) override;
+  void set_posture_target_mm(Vec2 target_mm) override;
+  Vec2 posture_target_mm() const override { return target_mm_; }
+  void apply_stimulation(const std::vector<safety::ChannelCommand>& channels) override;
+  bool start_pull(const PullProfile& pull) override;
+  ForcePlateSample plates() override;
+  WalkerSample walker() override;
+  JointSample joints() override;
+  ActuatorStatus actuator() override;
+  void read_stimulator_status(StimulatorStatus& status) override;
+  const std::optional<std::string>& engine_fault() const override { return engine_fault_; }
+  std::string engine_model() const override { return mjcf_; }
+  const Truth& truth() const override { return truth_; }
+  double walker_force_n() const override;
+  const config::Profile& profile() const override { return profile_; }
+  const MuscleBank& muscles() const override { return muscles_; }
+
+  // For the model's own tests and for starting perturbations from a settled state.
+  const mujoco::SegmentParameters& segments() const { return segments_; }
+  const mjModel_* engine_model_ptr() const { return model_; }
+  const mjData_* engine_data() const { return data_; }
+  // Per hinge (mjcf_model.hpp order): angle and rate of the last step's state, and the muscle
+  // moment the actuators applied.
+  double hinge_angle(mujoco::Hinge h) const;
+  double hinge_rate(mujoco::Hinge h) const;
+  double muscle_moment(mujoco::Hinge h) const;
+  // Each foot's wrench (index Side) from the welds, about its plate centre.
+  const std::array<Wrench, 2>& foot_wrenches() const { return foot_wrench_; }
+
+  // The sole polygon of one foot on its plate (design frame, m): a foot whose CoP leaves it
+  // would tip, which a weld never lets happen, so it is checked as a fall.
+  std::vector<Vec2> sole_polygon(std::size_t side) const;
+
+ private:
+  void step(Nanos t);
+  void step_standing(Nanos t);
+  void step_transfer(Nanos t);
+  void apply_forces();     // muscles, passive moments, arms, pull, noise into the engine
+  void read_ground();      // plates from the welds' constraint forces
+  bool check_engine(Nanos t);  // true (and fallen, engine_fault set) on engine trouble
+  void check_falls(Nanos t);
+  void fall(Nanos t, std::string reason);
+  void release();
+  void update_truth();
+  Vec3 com() const;
+  Vec3 shoulders() const;
+  Vec3 shoulder_velocity() const;
+  double trunk_pitch() const;
+  double trunk_pitch_rate() const;
+
+  // What the sensors and the truth show while the body is not simulated (seated, in a
+  // transfer, caught by the harness).
+  struct StaticPose {
+    std::array<double, kJointCount> angle{};  // core/sensors.hpp Joint order and signs
+    std::array<Wrench, 2> foot{};             // index Side
+    Vec3 com{}, shoulders{}, walker{};
+  };
+  StaticPose canonical_pose(double stand_fraction) const;  // seated 0 ... reference posture 1
+  StaticPose dynamic_pose() const;                         // the simulated body as it is now
+  static StaticPose blend(const StaticPose& a, const StaticPose& b, double s);
+  void show(const StaticPose& pose);
+
+  config::Profile profile_;
+  SimOptions options_;
+  mujoco::SegmentParameters segments_;
+  std::string mjcf_;
+  mjModel_* model_ = nullptr;
+  mjData_* data_ = nullptr;
+  std::array<int, mujoco::kHingeCount> qpos_adr_{}, dof_adr_{};
+  int hat_body_ = -1, pelvis_body_ = -1, shoulder_site_ = -1;
+  std::array<int, 2> foot_body_{}, weld_id_{};
+  double waist_above_pelvis_ = 0.0;  // where the belt pulls (upright centre-of-mass height)
+  std::unique_ptr<mujoco::WeldWrench> weld_wrench_;
+
+  Nanos dt_ns_ = 0;
+  double dt_s_ = 0.0;
+  Nanos now_ = 0;
+  Nanos physics_time_ = 0;
+
+  MuscleBank muscles_;
+  UpperExtremity ue_;
+  PullActuator actuator_;
+  PosturalNoise ankle_noise_, hip_noise_, coronal_noise_;
+  Rng sensor_rng_;
+  std::vector<Vec2> base_of_support_m_;
+
+  SubjectPhase phase_ = SubjectPhase::seated;
+  Nanos transfer_start_ = 0, transfer_duration_ = 0;
+  StaticPose transfer_from_{}, shown_{};
+  Vec3 standing_com_{}, standing_shoulders_{};  // of the reference posture (qpos0)
+
+  Vec2 target_mm_{};
+  Vec2 target_at_release_mm_{};
+  Vec3 shoulder_reference_{};  // the arms' reference: the shoulders of the reference posture
+
+  std::array<double, mujoco::kHingeCount> muscle_moment_{};
+  std::array<Wrench, 2> foot_wrench_{};  // index Side
+  Vec2 cop_m_{};
+  Vec3 walker_force_{};
+  Vec2 pull_force_{};
+  std::optional<std::string> engine_fault_;
+  Truth truth_{};
+
+  struct SampleState {
+    bool taken = false;
+    Nanos stamp = 0;
+    std::uint32_t sequence = 0;
+  };
+  SampleState plate_state_, walker_state_, joint_state_;
+  ForcePlateSample plate_sample_{};
+  WalkerSample walker_sample_{};
+  JointSample joint_sample_{};
+};
+
+}  // namespace stance::sim

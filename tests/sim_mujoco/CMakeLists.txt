@@ -1,0 +1,9 @@
+find_package(mujoco REQUIRED)
+# Rung 2, the 3-D subject on MuJoCo (issue 13). Each test stands the model for a few simulated
+# seconds; the whole binary takes seconds in Release.
+stance_add_test(test_sim_mujoco
+  SOURCES
+    test_mujoco_muscles.cpp
+    test_mujoco_statics.cpp
+  LIBS stance_sim_mujoco stance_sim stance_safety stance_config mujoco::mujoco
+  LABELS unit)
