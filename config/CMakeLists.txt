@@ -6,6 +6,7 @@ add_library(stance_config STATIC
   load_profile.cpp
   model_bounds.cpp
   muscles.cpp
+  perturbation_set.cpp
   profile.cpp
   toml_reader.cpp
   write_profile.cpp)

@@ -5,3 +5,10 @@ stance_add_test(test_config
 
 # config::identity_hash (issue 12 §1): the recording sidecar's and [provenance]'s subject check.
 stance_add_test(test_identity_hash SOURCES test_identity_hash.cpp LIBS stance_config LABELS unit)
+
+# Seed 000's reconstructed subject (config/subjects/seed000.toml) and perturbation set
+# (config/perturbations/seed000.toml, config/perturbation_set.hpp).
+stance_add_test(test_seed000_config
+  SOURCES test_seed000_profile.cpp test_perturbation_set.cpp
+  LIBS stance_config
+  LABELS unit)
