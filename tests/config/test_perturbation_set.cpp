@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <regex>
 #include <map>
 #include <numbers>
 #include <set>
@@ -21,17 +23,32 @@ namespace fs = std::filesystem;
 
 const fs::path kShipped = fs::path(STANCE_SOURCE_DIR) / "config" / "perturbations" / "seed000.toml";
 
-// The header's arithmetic: 7 application points x 4 directions x 5 magnitudes x 7 durations,
-// plus the one-arm task's sinusoid.
-constexpr std::size_t kShippedPulses = 7 * 4 * 5 * 7;
-constexpr std::size_t kShippedSinusoids = 1;
+// The header's "# count: N = P pulses + S sinusoids" line, as written.
+struct StatedCount { std::size_t total = 0, pulses = 0, sinusoids = 0; };
+StatedCount stated_count(const fs::path& file) {
+  std::ifstream in(file);
+  const std::regex line_re(R"(^# count: (\d+) = (\d+) pulses \+ (\d+) sinusoids$)");
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, m, line_re)) {
+      return {std::stoul(m[1].str()), std::stoul(m[2].str()), std::stoul(m[3].str())};
+    }
+  }
+  ADD_FAILURE() << file << " has no '# count: N = P pulses + S sinusoids' line";
+  return {};
+}
 
 TEST(ShippedPerturbations, ExpandToTheCountTheHeaderStates) {
   const PerturbationSet set = load_perturbation_set(kShipped);
-  EXPECT_EQ(kShippedPulses, 980u);
-  EXPECT_EQ(set.count(PerturbationKind::pulse), kShippedPulses);
-  EXPECT_EQ(set.count(PerturbationKind::sinusoid), kShippedSinusoids);
-  EXPECT_EQ(set.perturbations.size(), 981u);
+  const StatedCount stated = stated_count(kShipped);
+  EXPECT_EQ(stated.total, stated.pulses + stated.sinusoids);
+  EXPECT_EQ(set.perturbations.size(), stated.total);
+  EXPECT_EQ(set.count(PerturbationKind::pulse), stated.pulses);
+  EXPECT_EQ(set.count(PerturbationKind::sinusoid), stated.sinusoids);
+  // The header's arithmetic: 7 application points x 4 directions x 5 magnitudes x 7 durations.
+  EXPECT_EQ(stated.pulses, 7u * 4u * 5u * 7u);
+  EXPECT_EQ(stated.sinusoids, 1u);
   EXPECT_EQ(set.format, 1);
   EXPECT_DOUBLE_EQ(set.recovery_s, 0.5);  // seed 000 §II.G
   EXPECT_EQ(set.source_file, kShipped.string());

@@ -112,7 +112,8 @@ TEST(Seed000Profile, ArmsAreSeed000sUpperExtremityPid) {
   EXPECT_DOUBLE_EQ(p.upper_extremity.delay_s, 0.1);
   EXPECT_DOUBLE_EQ(p.upper_extremity.kp_n_per_m, 327.0);
   EXPECT_DOUBLE_EQ(p.upper_extremity.ki_n_per_m_s, 37.0);
-  EXPECT_DOUBLE_EQ(p.upper_extremity.kd_n_s_per_m, 719.0);
+  // kd stays at the default 100 N s/m (sim/upper_extremity.hpp: 719 rings through the delay).
+  EXPECT_DOUBLE_EQ(p.upper_extremity.kd_n_s_per_m, UpperExtremityModel{}.kd_n_s_per_m);
   // No CoP controller in seed 000: zero gains, and the required pulls at its smallest 5 % BW.
   EXPECT_EQ(p.gains_ap.kp + p.gains_ap.kd + p.gains_ap.ki + p.gains_ml.kp + p.gains_ml.kd + p.gains_ml.ki, 0.0);
   EXPECT_DOUBLE_EQ(p.pulls.fo_pct_bw, 5.0);
