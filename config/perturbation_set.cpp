@@ -3,6 +3,8 @@
 // against a stated rule, and the expansion is refused if two perturbations would share an id.
 #include "config/perturbation_set.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -10,8 +12,6 @@
 #include <optional>
 #include <regex>
 #include <set>
-
-#include <fmt/format.h>
 
 #include "config/load.hpp"
 #include "config/toml_reader.hpp"
@@ -39,14 +39,22 @@ constexpr double kSinusoidForceMaxN = 200.0;
 // Voluntary arm movements are below ~5 Hz; 10 Hz leaves room and catches rad/s for Hz.
 constexpr double kFrequencyMaxHz = 10.0;
 
-struct DirectionName { const char* name; Vec3 unit; bool horizontal; };
+struct DirectionName {
+  const char* name;
+  Vec3 unit;
+  bool horizontal;
+};
 // design.md's frame: x anterior, y left, z up.
 constexpr DirectionName kDirections[] = {
-    {"forward", {1.0, 0.0, 0.0}, true},  {"backward", {-1.0, 0.0, 0.0}, true},
-    {"left", {0.0, 1.0, 0.0}, true},     {"right", {0.0, -1.0, 0.0}, true},
-    {"up", {0.0, 0.0, 1.0}, false},      {"down", {0.0, 0.0, -1.0}, false}};
+    {"forward", {1.0, 0.0, 0.0}, true}, {"backward", {-1.0, 0.0, 0.0}, true},
+    {"left", {0.0, 1.0, 0.0}, true},    {"right", {0.0, -1.0, 0.0}, true},
+    {"up", {0.0, 0.0, 1.0}, false},     {"down", {0.0, 0.0, -1.0}, false}};
 
-struct SiteName { const char* name; PerturbationSite site; bool sided; };
+struct SiteName {
+  const char* name;
+  PerturbationSite site;
+  bool sided;
+};
 constexpr SiteName kPulseSites[] = {{"thorax", PerturbationSite::thorax, false},
                                     {"pelvis", PerturbationSite::pelvis, false},
                                     {"femur", PerturbationSite::femur, true},
@@ -136,7 +144,8 @@ std::string read_block_name(TableReader& r) {
   auto name = r.string("name", Need::required);
   if (!name) return {};
   if (!std::regex_match(*name, block_name_pattern())) {
-    r.problem("name", "\"" + *name + "\"", "must be lower-case letters, digits and '-' (it starts every id)");
+    r.problem("name", "\"" + *name + "\"",
+              "must be lower-case letters, digits and '-' (it starts every id)");
     return {};
   }
   return *name;
@@ -150,24 +159,32 @@ BodySide parse_side(const std::string& s) { return s == "left" ? BodySide::left 
 
 void read_pulse_block(const toml::table& t, const std::string& path, Problems& problems,
                       std::vector<std::pair<std::string, Perturbation>>& out) {
-  TableReader r(t, path, problems,
-                {"name", "sites", "limb_sides", "directions", "magnitudes_fraction_bw", "durations_s"});
+  TableReader r(
+      t, path, problems,
+      {"name", "sites", "limb_sides", "directions", "magnitudes_fraction_bw", "durations_s"});
   const std::string name = read_block_name(r);
-  const auto sites = read_name_list(r, "sites", [](const std::string& s) { return find_name(kPulseSites, s) != nullptr; },
-                                    "unknown pulse site (one of " + names_of(kPulseSites) +
-                                        "; seed 000 §II.G: segment COMs and the system COM)");
-  const bool any_sided = std::any_of(sites.begin(), sites.end(),
-                                     [](const std::string& s) { return find_name(kPulseSites, s)->sided; });
+  const auto sites = read_name_list(
+      r, "sites", [](const std::string& s) { return find_name(kPulseSites, s) != nullptr; },
+      "unknown pulse site (one of " + names_of(kPulseSites) +
+          "; seed 000 §II.G: segment COMs and the system COM)");
+  const bool any_sided = std::any_of(sites.begin(), sites.end(), [](const std::string& s) {
+    return find_name(kPulseSites, s)->sided;
+  });
   std::vector<std::string> sides;
   if (any_sided) {
-    sides = read_name_list(r, "limb_sides", [](const std::string& s) { return s == "left" || s == "right"; },
-                           "must be \"left\" or \"right\" (a limb pulse acts on one limb: seed 000 Table V)");
+    sides = read_name_list(
+        r, "limb_sides", [](const std::string& s) { return s == "left" || s == "right"; },
+        "must be \"left\" or \"right\" (a limb pulse acts on one limb: seed 000 Table V)");
   } else if (r.has("limb_sides")) {
-    r.problem("limb_sides", render(*r.node("limb_sides")), "only femur and shank have sides; no site here does");
+    r.problem("limb_sides", render(*r.node("limb_sides")),
+              "only femur and shank have sides; no site here does");
   }
   const auto directions = read_name_list(
       r, "directions",
-      [](const std::string& s) { const auto* d = find_name(kDirections, s); return d != nullptr && d->horizontal; },
+      [](const std::string& s) {
+        const auto* d = find_name(kDirections, s);
+        return d != nullptr && d->horizontal;
+      },
       "must be forward, backward, left or right (seed 000 §II.G pulses are horizontal)");
   const auto magnitudes = read_positive_list(r, "magnitudes_fraction_bw", kMagnitudeMaxFractionBw,
                                              "x body weight (a fraction: 15 % BW is 0.15)");
@@ -189,7 +206,8 @@ void read_pulse_block(const toml::table& t, const std::string& path, Problems& p
             p.direction = find_name(kDirections, dir)->unit;
             p.magnitude_fraction_bw = m;
             p.duration_s = d;
-            p.id = fmt::format("{}/{}/{}/{:g}pct/{:g}ms", name, site_label(site, side), dir, m * 100.0, d * 1000.0);
+            p.id = fmt::format("{}/{}/{}/{:g}pct/{:g}ms", name, site_label(site, side), dir,
+                               m * 100.0, d * 1000.0);
             out.emplace_back(path, std::move(p));
           }
         }
@@ -208,7 +226,8 @@ std::optional<SinusoidComponent> read_component(const toml::table& t, const std:
       c.direction_name = *d;
       c.direction = named->unit;
     } else {
-      r.problem("direction", "\"" + *d + "\"", "unknown direction (one of " + names_of(kDirections) + ")");
+      r.problem("direction", "\"" + *d + "\"",
+                "unknown direction (one of " + names_of(kDirections) + ")");
       ok = false;
     }
   } else {
@@ -218,15 +237,19 @@ std::optional<SinusoidComponent> read_component(const toml::table& t, const std:
   const auto offset = r.number("offset_n", Need::required);
   const auto frequency = r.number("frequency_hz", Need::required);
   if (amplitude && !(*amplitude >= 0.0 && *amplitude <= kSinusoidForceMaxN)) {
-    r.problem("amplitude_n", render(*amplitude), "must be >= 0 and <= " + render(kSinusoidForceMaxN) + " N (a hand-held load)");
+    r.problem("amplitude_n", render(*amplitude),
+              "must be >= 0 and <= " + render(kSinusoidForceMaxN) + " N (a hand-held load)");
     ok = false;
   }
   if (offset && amplitude && std::abs(*offset) + *amplitude > kSinusoidForceMaxN) {
-    r.problem("offset_n", render(*offset), "|offset_n| + amplitude_n must be <= " + render(kSinusoidForceMaxN) + " N (a hand-held load)");
+    r.problem("offset_n", render(*offset),
+              "|offset_n| + amplitude_n must be <= " + render(kSinusoidForceMaxN) +
+                  " N (a hand-held load)");
     ok = false;
   }
   if (frequency && !(*frequency > 0.0 && *frequency <= kFrequencyMaxHz)) {
-    r.problem("frequency_hz", render(*frequency), "must be > 0 and <= " + render(kFrequencyMaxHz) + " Hz (Hz, not rad/s)");
+    r.problem("frequency_hz", render(*frequency),
+              "must be > 0 and <= " + render(kFrequencyMaxHz) + " Hz (Hz, not rad/s)");
     ok = false;
   }
   if (!ok || !amplitude || !offset || !frequency) return std::nullopt;
@@ -249,45 +272,60 @@ void read_sinusoid(const toml::table& t, const std::string& path, Problems& prob
       p.site = site->site;
       site_name = *s;
     } else {
-      r.problem("site", "\"" + *s + "\"", "unknown sinusoid site (one of " + names_of(kSinusoidSites) +
-                                              "; seed 000 §II.I loads a shoulder)");
+      r.problem("site", "\"" + *s + "\"",
+                "unknown sinusoid site (one of " + names_of(kSinusoidSites) +
+                    "; seed 000 §II.I loads a shoulder)");
       ok = false;
     }
   } else {
     ok = false;
   }
   if (auto s = r.string("side", Need::required)) {
-    if (*s == "left" || *s == "right") p.side = parse_side(*s);
-    else { r.problem("side", "\"" + *s + "\"", "must be \"left\" or \"right\" (which shoulder)"); ok = false; }
+    if (*s == "left" || *s == "right")
+      p.side = parse_side(*s);
+    else {
+      r.problem("side", "\"" + *s + "\"", "must be \"left\" or \"right\" (which shoulder)");
+      ok = false;
+    }
   } else {
     ok = false;
   }
   if (auto s = r.string("support", Need::optional)) {
     static const std::map<std::string, ArmSupport> kSupports{{"as-run", ArmSupport::as_run},
-                                                            {"right-arm", ArmSupport::right_arm},
-                                                            {"left-arm", ArmSupport::left_arm},
-                                                            {"two-arm", ArmSupport::two_arm}};
+                                                             {"right-arm", ArmSupport::right_arm},
+                                                             {"left-arm", ArmSupport::left_arm},
+                                                             {"two-arm", ArmSupport::two_arm}};
     const auto it = kSupports.find(*s);
     if (it == kSupports.end()) {
-      r.problem("support", "\"" + *s + "\"", "must be \"as-run\", \"right-arm\", \"left-arm\" or \"two-arm\"");
+      r.problem("support", "\"" + *s + "\"",
+                "must be \"as-run\", \"right-arm\", \"left-arm\" or \"two-arm\"");
       ok = false;
     } else if (p.site == PerturbationSite::shoulder &&
                ((it->second == ArmSupport::right_arm && p.side == BodySide::right) ||
                 (it->second == ArmSupport::left_arm && p.side == BodySide::left))) {
-      r.problem("support", "\"" + *s + "\"", "the supporting arm cannot be the loaded one (seed 000 §II.I loads the other shoulder)");
+      r.problem(
+          "support", "\"" + *s + "\"",
+          "the supporting arm cannot be the loaded one (seed 000 §II.I loads the other shoulder)");
       ok = false;
     } else {
       p.support = it->second;
     }
   }
   if (auto d = r.number("duration_s", Need::required)) {
-    if (*d > 0.0 && *d <= kRecoveryMaxS) p.duration_s = *d;
-    else { r.problem("duration_s", render(*d), "must be > 0 and <= " + render(kRecoveryMaxS) + " s"); ok = false; }
+    if (*d > 0.0 && *d <= kRecoveryMaxS)
+      p.duration_s = *d;
+    else {
+      r.problem("duration_s", render(*d), "must be > 0 and <= " + render(kRecoveryMaxS) + " s");
+      ok = false;
+    }
   } else {
     ok = false;
   }
   if (const toml::array* a = r.array("components", Need::required)) {
-    if (a->empty()) { r.problem("components", "[]", "a sinusoidal load needs at least one component"); ok = false; }
+    if (a->empty()) {
+      r.problem("components", "[]", "a sinusoidal load needs at least one component");
+      ok = false;
+    }
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string cpath = r.key_path("components") + "[" + std::to_string(i) + "]";
       const toml::table* ct = a->get(i)->as_table();
@@ -296,8 +334,10 @@ void read_sinusoid(const toml::table& t, const std::string& path, Problems& prob
         ok = false;
         continue;
       }
-      if (auto c = read_component(*ct, cpath, problems)) p.components.push_back(*c);
-      else ok = false;
+      if (auto c = read_component(*ct, cpath, problems))
+        p.components.push_back(*c);
+      else
+        ok = false;
     }
   } else {
     ok = false;
@@ -309,7 +349,8 @@ void read_sinusoid(const toml::table& t, const std::string& path, Problems& prob
 
 template <class Reader>
 void read_blocks(TableReader& root, const char* key, Reader reader,
-                 std::vector<std::pair<std::string, Perturbation>>& out, std::set<std::string>& block_names) {
+                 std::vector<std::pair<std::string, Perturbation>>& out,
+                 std::set<std::string>& block_names) {
   const toml::array* a = root.array(key, Need::optional);
   if (a == nullptr) return;
   for (std::size_t i = 0; i < a->size(); ++i) {
@@ -320,8 +361,10 @@ void read_blocks(TableReader& root, const char* key, Reader reader,
       continue;
     }
     const std::string path = block_path(*t, key, i);
-    if (const auto* name = t->get_as<std::string>("name"); name != nullptr && !block_names.insert(name->get()).second) {
-      root.problems().add(path + ".name", "\"" + name->get() + "\"", "duplicate block name (names start every id)");
+    if (const auto* name = t->get_as<std::string>("name");
+        name != nullptr && !block_names.insert(name->get()).second) {
+      root.problems().add(path + ".name", "\"" + name->get() + "\"",
+                          "duplicate block name (names start every id)");
     }
     reader(*t, path, root.problems(), out);
   }
@@ -330,8 +373,9 @@ void read_blocks(TableReader& root, const char* key, Reader reader,
 }  // namespace
 
 std::size_t PerturbationSet::count(PerturbationKind kind) const {
-  return static_cast<std::size_t>(std::count_if(perturbations.begin(), perturbations.end(),
-                                                [&](const Perturbation& p) { return p.kind == kind; }));
+  return static_cast<std::size_t>(
+      std::count_if(perturbations.begin(), perturbations.end(),
+                    [&](const Perturbation& p) { return p.kind == kind; }));
 }
 
 const Perturbation* PerturbationSet::find(const std::string& id) const {
@@ -349,7 +393,8 @@ PerturbationSet load_perturbation_set(const std::filesystem::path& file) {
   if (auto v = root.integer("format", Need::required)) {
     // Refuse before reading further: keys may mean something else in another format.
     if (*v != kPerturbationFormat) {
-      root.problem("format", render(*v), "this loader reads format " + render(kPerturbationFormat) + " only");
+      root.problem("format", render(*v),
+                   "this loader reads format " + render(kPerturbationFormat) + " only");
       problems.throw_if_any();
     }
     set.format = *v;
@@ -357,15 +402,18 @@ PerturbationSet load_perturbation_set(const std::filesystem::path& file) {
     problems.throw_if_any();
   }
   if (auto v = root.number("recovery_s", Need::required)) {
-    if (*v > 0.0 && *v <= kRecoveryMaxS) set.recovery_s = *v;
-    else root.problem("recovery_s", render(*v), "must be > 0 and <= " + render(kRecoveryMaxS) + " s");
+    if (*v > 0.0 && *v <= kRecoveryMaxS)
+      set.recovery_s = *v;
+    else
+      root.problem("recovery_s", render(*v), "must be > 0 and <= " + render(kRecoveryMaxS) + " s");
   }
   std::vector<std::pair<std::string, Perturbation>> expanded;  // (block path, perturbation)
   std::set<std::string> block_names;
   read_blocks(root, "pulses", read_pulse_block, expanded, block_names);
   read_blocks(root, "sinusoids", read_sinusoid, expanded, block_names);
   if (!root.has("pulses") && !root.has("sinusoids")) {
-    problems.add("pulses", kMissing, "a perturbation set needs at least one [[pulses]] or [[sinusoids]] block");
+    problems.add("pulses", kMissing,
+                 "a perturbation set needs at least one [[pulses]] or [[sinusoids]] block");
   }
   std::map<std::string, std::string> seen;  // id -> block path
   for (auto& [path, p] : expanded) {
@@ -389,7 +437,8 @@ std::filesystem::path resolve_perturbation_set_path(const std::string& name_or_p
   const fs::path dir = default_config_dir() / "perturbations";
   const bool bare_name = !name_or_path.empty() && name_or_path.find('/') == std::string::npos &&
                          name_or_path.find(".toml") == std::string::npos;
-  if (bare_name && fs::is_regular_file(dir / (name_or_path + ".toml"), ec)) return dir / (name_or_path + ".toml");
+  if (bare_name && fs::is_regular_file(dir / (name_or_path + ".toml"), ec))
+    return dir / (name_or_path + ".toml");
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
@@ -397,9 +446,10 @@ std::filesystem::path resolve_perturbation_set_path(const std::string& name_or_p
   std::sort(names.begin(), names.end());
   std::string available;
   for (const auto& n : names) available += (available.empty() ? "" : ", ") + n;
-  throw ConfigError({{name_or_path, "perturbations", "\"" + name_or_path + "\"",
-                      std::string(bare_name ? "no perturbation set of that name" : "no such file") +
-                          "; available in " + dir.string() + ": " + (available.empty() ? "(none)" : available)}});
+  throw ConfigError(
+      {{name_or_path, "perturbations", "\"" + name_or_path + "\"",
+        std::string(bare_name ? "no perturbation set of that name" : "no such file") +
+            "; available in " + dir.string() + ": " + (available.empty() ? "(none)" : available)}});
 }
 
 PerturbationSet load_perturbation_set_by_name(const std::string& name_or_path) {
@@ -414,41 +464,57 @@ Vec3 perturbation_force_n(const Perturbation& p, double t_s, double body_weight_
   }
   Vec3 total;
   for (const SinusoidComponent& c : p.components) {
-    const double f = c.offset_n + c.amplitude_n * std::sin(2.0 * std::numbers::pi * c.frequency_hz * t_s);
+    const double f =
+        c.offset_n + c.amplitude_n * std::sin(2.0 * std::numbers::pi * c.frequency_hz * t_s);
     total = total + Vec3{f * c.direction.x, f * c.direction.y, f * c.direction.z};
   }
   return total;
 }
 
-std::string to_string(PerturbationKind kind) { return kind == PerturbationKind::pulse ? "pulse" : "sinusoid"; }
+std::string to_string(PerturbationKind kind) {
+  return kind == PerturbationKind::pulse ? "pulse" : "sinusoid";
+}
 
 std::string to_string(PerturbationSite site) {
   switch (site) {
-    case PerturbationSite::thorax: return "thorax";
-    case PerturbationSite::pelvis: return "pelvis";
-    case PerturbationSite::femur: return "femur";
-    case PerturbationSite::shank: return "shank";
-    case PerturbationSite::com: return "com";
-    case PerturbationSite::shoulder: return "shoulder";
+    case PerturbationSite::thorax:
+      return "thorax";
+    case PerturbationSite::pelvis:
+      return "pelvis";
+    case PerturbationSite::femur:
+      return "femur";
+    case PerturbationSite::shank:
+      return "shank";
+    case PerturbationSite::com:
+      return "com";
+    case PerturbationSite::shoulder:
+      return "shoulder";
   }
   return "?";
 }
 
 std::string to_string(BodySide side) {
   switch (side) {
-    case BodySide::none: return "none";
-    case BodySide::left: return "left";
-    case BodySide::right: return "right";
+    case BodySide::none:
+      return "none";
+    case BodySide::left:
+      return "left";
+    case BodySide::right:
+      return "right";
   }
   return "?";
 }
 
 std::string to_string(ArmSupport support) {
   switch (support) {
-    case ArmSupport::as_run: return "as-run";
-    case ArmSupport::right_arm: return "right-arm";
-    case ArmSupport::left_arm: return "left-arm";
-    case ArmSupport::two_arm: return "two-arm";
+    case ArmSupport::as_run:
+      return "as-run";
+    case ArmSupport::right_arm:
+      return "right-arm";
+    case ArmSupport::left_arm:
+      return "left-arm";
+    case ArmSupport::two_arm:
+      return "two-arm";
   }
   return "?";
 }

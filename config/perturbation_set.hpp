@@ -39,7 +39,8 @@ struct SinusoidComponent {
 };
 
 struct Perturbation {
-  std::string id;  // unique in its set; names every factor, e.g. "segment-and-com/femur-left/forward/7.5pct/125ms"
+  std::string id;  // unique in its set; names every factor, e.g.
+                   // "segment-and-com/femur-left/forward/7.5pct/125ms"
   PerturbationKind kind = PerturbationKind::pulse;
   PerturbationSite site = PerturbationSite::com;
   BodySide side = BodySide::none;

@@ -5,9 +5,9 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <map>
 #include <numbers>
+#include <regex>
 #include <set>
 #include <string>
 
@@ -24,7 +24,9 @@ namespace fs = std::filesystem;
 const fs::path kShipped = fs::path(STANCE_SOURCE_DIR) / "config" / "perturbations" / "seed000.toml";
 
 // The header's "# count: N = P pulses + S sinusoids" line, as written.
-struct StatedCount { std::size_t total = 0, pulses = 0, sinusoids = 0; };
+struct StatedCount {
+  std::size_t total = 0, pulses = 0, sinusoids = 0;
+};
 StatedCount stated_count(const fs::path& file) {
   std::ifstream in(file);
   const std::regex line_re(R"(^# count: (\d+) = (\d+) pulses \+ (\d+) sinusoids$)");
@@ -239,19 +241,20 @@ TEST(PerturbationSetErrors, TheValidSetLoads) {
 }
 
 TEST(PerturbationSetErrors, UnknownKey) {
-  expect_one_problem(replaced(kValidSet, "durations_s = [0.05, 0.5]", "durations_s = [0.05, 0.5]\nrepeat = 2"),
-                     "pulses[grid].repeat", "2", "unknown key");
-  expect_one_problem(replaced(kValidSet, "recovery_s = 0.5", "recovery_s = 0.5\nseed = 1"), "seed", "1",
-                     "unknown key");
+  expect_one_problem(
+      replaced(kValidSet, "durations_s = [0.05, 0.5]", "durations_s = [0.05, 0.5]\nrepeat = 2"),
+      "pulses[grid].repeat", "2", "unknown key");
+  expect_one_problem(replaced(kValidSet, "recovery_s = 0.5", "recovery_s = 0.5\nseed = 1"), "seed",
+                     "1", "unknown key");
   expect_one_problem(replaced(kValidSet, "frequency_hz = 0.5", "frequency_hz = 0.5\nphase = 0.0"),
                      "sinusoids[task].components[0].phase", "0", "unknown key");
 }
 
 TEST(PerturbationSetErrors, MagnitudeOutsideHalfBodyWeight) {
-  expect_one_problem(replaced(kValidSet, "[0.05, 0.15]", "[0.05, 15]"), "pulses[grid].magnitudes_fraction_bw[1]",
-                     "15", "<= 0.5");
-  expect_one_problem(replaced(kValidSet, "[0.05, 0.15]", "[0.0, 0.15]"), "pulses[grid].magnitudes_fraction_bw[0]",
-                     "0", "must be > 0");
+  expect_one_problem(replaced(kValidSet, "[0.05, 0.15]", "[0.05, 15]"),
+                     "pulses[grid].magnitudes_fraction_bw[1]", "15", "<= 0.5");
+  expect_one_problem(replaced(kValidSet, "[0.05, 0.15]", "[0.0, 0.15]"),
+                     "pulses[grid].magnitudes_fraction_bw[0]", "0", "must be > 0");
   expect_one_problem(replaced(kValidSet, "[0.05, 0.15]", "[-0.05, 0.15]"),
                      "pulses[grid].magnitudes_fraction_bw[0]", "-0.05", "must be > 0");
 }
@@ -261,46 +264,52 @@ TEST(PerturbationSetErrors, DurationNotPositive) {
                      "pulses[grid].durations_s[0]", "0", "must be > 0");
   expect_one_problem(replaced(kValidSet, "durations_s = [0.05, 0.5]", "durations_s = [50, 0.5]"),
                      "pulses[grid].durations_s[0]", "50", "not ms");
-  expect_one_problem(replaced(kValidSet, "duration_s = 4.0", "duration_s = -1.0"), "sinusoids[task].duration_s",
-                     "-1", "must be > 0");
+  expect_one_problem(replaced(kValidSet, "duration_s = 4.0", "duration_s = -1.0"),
+                     "sinusoids[task].duration_s", "-1", "must be > 0");
 }
 
 TEST(PerturbationSetErrors, UnknownSiteOrDirection) {
   expect_one_problem(replaced(kValidSet, "\"pelvis\", \"femur\"", "\"knee\", \"femur\""),
                      "pulses[grid].sites[0]", "\"knee\"", "unknown pulse site");
-  expect_one_problem(replaced(kValidSet, "directions = [\"forward\", \"left\"]", "directions = [\"forward\", \"up\"]"),
+  expect_one_problem(replaced(kValidSet, "directions = [\"forward\", \"left\"]",
+                              "directions = [\"forward\", \"up\"]"),
                      "pulses[grid].directions[1]", "\"up\"", "horizontal");
   expect_one_problem(replaced(kValidSet, "direction = \"up\"", "direction = \"sideways\""),
-                     "sinusoids[task].components[0].direction", "\"sideways\"", "unknown direction");
-  expect_one_problem(replaced(kValidSet, "site = \"shoulder\"", "site = \"elbow\""), "sinusoids[task].site",
-                     "\"elbow\"", "unknown sinusoid site");
-  expect_one_problem(replaced(kValidSet, "limb_sides = [\"left\", \"right\"]", "limb_sides = [\"left\", \"both\"]"),
+                     "sinusoids[task].components[0].direction", "\"sideways\"",
+                     "unknown direction");
+  expect_one_problem(replaced(kValidSet, "site = \"shoulder\"", "site = \"elbow\""),
+                     "sinusoids[task].site", "\"elbow\"", "unknown sinusoid site");
+  expect_one_problem(replaced(kValidSet, "limb_sides = [\"left\", \"right\"]",
+                              "limb_sides = [\"left\", \"both\"]"),
                      "pulses[grid].limb_sides[1]", "\"both\"", "one limb");
 }
 
 TEST(PerturbationSetErrors, WrongFormatVersion) {
-  expect_one_problem(replaced(kValidSet, "format = 1", "format = 2"), "format", "2", "format 1 only");
+  expect_one_problem(replaced(kValidSet, "format = 1", "format = 2"), "format", "2",
+                     "format 1 only");
   expect_one_problem(replaced(kValidSet, "format = 1\n", ""), "format", "(missing)", "required");
 }
 
 TEST(PerturbationSetErrors, DuplicatesAreRefused) {
-  expect_one_problem(replaced(kValidSet, "[0.05, 0.15]", "[0.05, 0.05]"), "pulses[grid].magnitudes_fraction_bw[1]",
-                     "0.05", "listed twice");
+  expect_one_problem(replaced(kValidSet, "[0.05, 0.15]", "[0.05, 0.05]"),
+                     "pulses[grid].magnitudes_fraction_bw[1]", "0.05", "listed twice");
   // Two values that differ but print alike in an id: every clash is named, the first one first.
-  const auto clashes = problems_loading_set(replaced(kValidSet, "[0.05, 0.15]", "[0.05, 0.0500000001]"));
+  const auto clashes =
+      problems_loading_set(replaced(kValidSet, "[0.05, 0.15]", "[0.05, 0.0500000001]"));
   ASSERT_EQ(clashes.size(), 12u);  // pelvis 2 x 2, femur 2 x 2 x 2
   EXPECT_EQ(clashes[0].key, "pulses[grid]");
   EXPECT_EQ(clashes[0].value, "\"grid/pelvis/forward/5pct/50ms\"");
-  EXPECT_NE(clashes[0].rule.find("duplicate perturbation id"), std::string::npos) << clashes[0].message();
-  expect_one_problem(replaced(kValidSet, "name = \"task\"", "name = \"grid\""), "sinusoids[grid].name", "\"grid\"",
-                     "duplicate block name");
+  EXPECT_NE(clashes[0].rule.find("duplicate perturbation id"), std::string::npos)
+      << clashes[0].message();
+  expect_one_problem(replaced(kValidSet, "name = \"task\"", "name = \"grid\""),
+                     "sinusoids[grid].name", "\"grid\"", "duplicate block name");
 }
 
 TEST(PerturbationSetErrors, LimbSidesAndSupportRules) {
-  expect_one_problem(replaced(kValidSet, "limb_sides = [\"left\", \"right\"]\n", ""), "pulses[grid].limb_sides",
-                     "(missing)", "required");
-  expect_one_problem(replaced(kValidSet, "\"pelvis\", \"femur\"", "\"pelvis\", \"com\""), "pulses[grid].limb_sides",
-                     "[\"left\", \"right\"]", "only femur and shank");
+  expect_one_problem(replaced(kValidSet, "limb_sides = [\"left\", \"right\"]\n", ""),
+                     "pulses[grid].limb_sides", "(missing)", "required");
+  expect_one_problem(replaced(kValidSet, "\"pelvis\", \"femur\"", "\"pelvis\", \"com\""),
+                     "pulses[grid].limb_sides", "[\"left\", \"right\"]", "only femur and shank");
   expect_one_problem(replaced(kValidSet, "support = \"right-arm\"", "support = \"left-arm\""),
                      "sinusoids[task].support", "\"left-arm\"", "cannot be the loaded one");
   expect_one_problem(replaced(kValidSet, "frequency_hz = 0.5", "frequency_hz = 31.4"),

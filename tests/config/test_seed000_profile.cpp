@@ -51,7 +51,8 @@ TEST(Seed000Profile, HasTableIsSixteenChannels) {
   }
   std::set<std::string> expected;
   for (const char* side : {"r_", "l_"}) {
-    for (const char* g : {"gs", "ta", "va", "am", "gx", "gm", "sm", "le"}) expected.insert(std::string(side) + g);
+    for (const char* g : {"gs", "ta", "va", "am", "gx", "gm", "sm", "le"})
+      expected.insert(std::string(side) + g);
   }
   EXPECT_EQ(names, expected);
   ASSERT_EQ(channels.size(), 16u);
@@ -115,7 +116,9 @@ TEST(Seed000Profile, ArmsAreSeed000sUpperExtremityPid) {
   // kd stays at the default 100 N s/m (sim/upper_extremity.hpp: 719 rings through the delay).
   EXPECT_DOUBLE_EQ(p.upper_extremity.kd_n_s_per_m, UpperExtremityModel{}.kd_n_s_per_m);
   // No CoP controller in seed 000: zero gains, and the required pulls at its smallest 5 % BW.
-  EXPECT_EQ(p.gains_ap.kp + p.gains_ap.kd + p.gains_ap.ki + p.gains_ml.kp + p.gains_ml.kd + p.gains_ml.ki, 0.0);
+  EXPECT_EQ(
+      p.gains_ap.kp + p.gains_ap.kd + p.gains_ap.ki + p.gains_ml.kp + p.gains_ml.kd + p.gains_ml.ki,
+      0.0);
   EXPECT_DOUBLE_EQ(p.pulls.fo_pct_bw, 5.0);
   EXPECT_DOUBLE_EQ(p.pulls.le_pct_bw, 5.0);
 }
