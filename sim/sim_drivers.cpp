@@ -3,8 +3,19 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace stance::sim {
+
+namespace {
+// A simulated subject whose physics engine failed is a sensor fault: the readings stop being
+// trusted and the loop's fault policy takes over (design.md "Fault policy").
+std::string engine_error(const Subject& subject, std::string_view device) {
+  return subject.engine_fault()
+             ? std::string(device) + ": simulated subject: " + *subject.engine_fault()
+             : std::string();
+}
+}  // namespace
 
 drivers::IoResult SimStimulator::do_write(const safety::SafeStimCommand& command) {
   try {
@@ -22,16 +33,28 @@ drivers::IoResult SimStimulator::do_read(StimulatorStatus& status) {
 }
 
 drivers::IoResult SimForcePlates::do_read(ForcePlateSample& sample) {
+  if (std::string e = engine_error(world_, device_name()); !e.empty()) {
+    set_error(std::move(e));
+    return drivers::IoResult::error;
+  }
   sample = world_.plates();
   return drivers::IoResult::ok;
 }
 
 drivers::IoResult SimWalkerHandles::do_read(WalkerSample& sample) {
+  if (std::string e = engine_error(world_, device_name()); !e.empty()) {
+    set_error(std::move(e));
+    return drivers::IoResult::error;
+  }
   sample = world_.walker();
   return drivers::IoResult::ok;
 }
 
 drivers::IoResult SimJointSensors::do_read(JointSample& sample) {
+  if (std::string e = engine_error(world_, device_name()); !e.empty()) {
+    set_error(std::move(e));
+    return drivers::IoResult::error;
+  }
   sample = world_.joints();
   return drivers::IoResult::ok;
 }

@@ -82,6 +82,9 @@ class MujocoSubject final : public Subject {
   const mujoco::SegmentParameters& segments() const { return segments_; }
   const mjModel_* engine_model_ptr() const { return model_; }
   const mjData_* engine_data() const { return data_; }
+  // The engine's state, writable, for simulated engine faults (tests, fault injection): what
+  // is written is seen by the next physics step's checks.
+  mjData_* engine_data_for_fault_injection() { return data_; }
   // Per hinge (mjcf_model.hpp order): angle and rate of the last step's state, and the muscle
   // moment the actuators applied.
   double hinge_angle(mujoco::Hinge h) const;
