@@ -1,13 +1,14 @@
-// Speed of the simulated subject (design.md: measured here, never asserted in timed tests):
+// Speed of the simulated subjects (design.md: measured here, never asserted in timed tests):
 // one physics step of a standing subject, and 60 s of simulated standing advanced in 10 ms
-// control ticks (6000 ticks, 60000 physics steps at 1 kHz).
+// control ticks (6000 ticks, 60000 physics steps at 1 kHz). Argument 0: rung 1 (two-plane),
+// 1: rung 2 (the 3-D MuJoCo model).
 #include <benchmark/benchmark.h>
 
 #include <string>
 #include <vector>
 
 #include "config/load.hpp"
-#include "sim/world.hpp"
+#include "sim/make_subject.hpp"
 
 namespace {
 
@@ -23,15 +24,22 @@ std::vector<safety::ChannelCommand> baseline(const config::Profile& p) {
   return out;
 }
 
-void stand_up(sim::World& w, const std::vector<safety::ChannelCommand>& stim) {
+void stand_up(sim::Subject& w, const std::vector<safety::ChannelCommand>& stim) {
   w.apply_stimulation(stim);
   w.begin_rise(0, from_seconds(3.0));
   w.advance_to(from_seconds(5.0));
 }
 
+sim::SimOptions options_for(const benchmark::State& state) {
+  sim::SimOptions o;
+  o.model = state.range(0) == 0 ? sim::SubjectModel::two_plane : sim::SubjectModel::three_d;
+  return o;
+}
+
 void BM_PhysicsStep(benchmark::State& state) {
   const config::Profile p = s1();
-  sim::World w(p, sim::SimOptions{});
+  const auto subject = sim::make_subject(p, options_for(state));
+  sim::Subject& w = *subject;
   stand_up(w, baseline(p));
   const Nanos dt = w.physics_step();
   for (auto _ : state) {
@@ -42,14 +50,15 @@ void BM_PhysicsStep(benchmark::State& state) {
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
                                                      benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PhysicsStep);
+BENCHMARK(BM_PhysicsStep)->ArgName("model")->Arg(0)->Arg(1);
 
 void BM_SixtySecondsOfStanding(benchmark::State& state) {
   const config::Profile p = s1();
   const auto stim = baseline(p);
   for (auto _ : state) {
     state.PauseTiming();
-    sim::World w(p, sim::SimOptions{});
+    const auto subject = sim::make_subject(p, options_for(state));
+    sim::Subject& w = *subject;
     stand_up(w, stim);
     state.ResumeTiming();
     const Nanos end = w.now() + from_seconds(60.0);
@@ -64,7 +73,7 @@ void BM_SixtySecondsOfStanding(benchmark::State& state) {
   state.counters["realtime_factor"] = benchmark::Counter(
       60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SixtySecondsOfStanding)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SixtySecondsOfStanding)->ArgName("model")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(stance_sim_mujoco STATIC
+  engine.cpp
   engine_messages.cpp
   foot_wrench.cpp
   mjcf_model.cpp

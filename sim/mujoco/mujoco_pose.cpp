@@ -22,30 +22,30 @@ Vec3 lerp(Vec3 a, Vec3 b, double s) {
 }  // namespace
 
 Vec3 MujocoSubject::com() const {
-  const double* c = data_->subtree_com;  // body 0 (the world): the whole model
+  const double* c = engine_.data->subtree_com;  // body 0 (the world): the whole model
   return {c[0], c[1], c[2]};
 }
 
 Vec3 MujocoSubject::shoulders() const {
-  const double* p = data_->site_xpos + 3 * shoulder_site_;
+  const double* p = engine_.data->site_xpos + 3 * shoulder_site_;
   return {p[0], p[1], p[2]};
 }
 
 Vec3 MujocoSubject::shoulder_velocity() const {
   double v[6];
-  mj_objectVelocity(model_, data_, mjOBJ_SITE, shoulder_site_, v, 0);  // [angular, linear]
+  mj_objectVelocity(engine_.model, engine_.data, mjOBJ_SITE, shoulder_site_, v, 0);  // [angular, linear]
   return {v[3], v[4], v[5]};
 }
 
 double MujocoSubject::trunk_pitch() const {
   // The HAT's long axis (its frame's z, column 3 of the row-major xmat) tipped forward.
-  const double* r = data_->xmat + 9 * hat_body_;
+  const double* r = engine_.data->xmat + 9 * hat_body_;
   return std::atan2(r[2], r[8]);
 }
 
 double MujocoSubject::trunk_pitch_rate() const {
   // Angular velocity about +y tips +z toward +x: forward pitch.
-  return data_->cvel[6 * hat_body_ + 1];
+  return engine_.data->cvel[6 * hat_body_ + 1];
 }
 
 MujocoSubject::StaticPose MujocoSubject::canonical_pose(double f) const {
@@ -145,7 +145,7 @@ void MujocoSubject::update_truth() {
   t.hip_abduction_left_rad = p.angle[j_(Joint::l_hip_ab)];
   // The legs' sideways lean: the hips' midpoint over the ankles' midpoint, left positive.
   if (simulated) {
-    const double* hip = data_->xpos + 3 * pelvis_body_;
+    const double* hip = engine_.data->xpos + 3 * pelvis_body_;
     const double ankle_y =
         0.5 * (profile_.plates.left_center_m.y + profile_.plates.right_center_m.y);
     t.coronal_rad = std::atan2(hip[1] - ankle_y, hip[2] - segments_.ankle_z);

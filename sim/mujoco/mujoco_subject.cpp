@@ -79,25 +79,6 @@ constexpr std::array<std::pair<int, const char*>, 5> kFatalWarnings{{
     {mjWARN_BADQACC, "bad number in qacc"},
 }};
 
-mjModel* load_model(const std::string& mjcf) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "subject.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(mjcf.size())) != 0) {
-    throw std::runtime_error("3-D subject: MuJoCo's virtual file system refused the model");
-  }
-  const int index = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[index], mjcf.data(), mjcf.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
-  mj_deleteFileVFS(vfs.get(), name);
-  if (m == nullptr) {
-    throw std::invalid_argument(std::string("3-D subject: MuJoCo refused the generated model: ") +
-                                error);
-  }
-  return m;
-}
-
 int id_of(const mjModel* m, int type, std::string_view name) {
   const int id = mj_name2id(m, type, std::string(name).c_str());
   if (id < 0) throw std::logic_error("3-D subject: the model has no '" + std::string(name) + "'");
@@ -131,32 +112,25 @@ MujocoSubject::MujocoSubject(const config::Profile& profile, const SimOptions& o
                  noise::kHipNoiseNm * options.postural_noise_scale),
       coronal_noise_(derive_seed(options.seed, noise::kCoronalStream),
                      noise::kCoronalNoiseNm * options.postural_noise_scale),
-      sensor_rng_(derive_seed(options.seed, noise::kSensorStream)) {
+      sensor_rng_(derive_seed(options.seed, noise::kSensorStream)),
+      mjcf_(mujoco::mjcf_for(profile, segments_, dt_s_)),
+      engine_(mjcf_) {
   check_subject_profile(profile);
-  mujoco::install_engine_message_handlers();
-  mjcf_ = mujoco::mjcf_for(profile, segments_, dt_s_);
-  model_ = load_model(mjcf_);
-  data_ = mj_makeData(model_);
-  if (data_ == nullptr) {
-    mj_deleteModel(model_);
-    throw std::runtime_error("3-D subject: MuJoCo could not allocate its data");
-  }
   for (std::size_t h = 0; h < kHingeCount; ++h) {
-    const int jnt = id_of(model_, mjOBJ_JOINT, mujoco::hinge_info(static_cast<Hinge>(h)).name);
-    qpos_adr_[h] = model_->jnt_qposadr[jnt];
-    dof_adr_[h] = model_->jnt_dofadr[jnt];
+    const int jnt = id_of(engine_.model, mjOBJ_JOINT, mujoco::hinge_info(static_cast<Hinge>(h)).name);
+    qpos_adr_[h] = engine_.model->jnt_qposadr[jnt];
+    dof_adr_[h] = engine_.model->jnt_dofadr[jnt];
   }
-  pelvis_body_ = id_of(model_, mjOBJ_BODY, "pelvis");
-  hat_body_ = id_of(model_, mjOBJ_BODY, "hat");
-  shoulder_site_ = id_of(model_, mjOBJ_SITE, "shoulders");
-  foot_body_ = {id_of(model_, mjOBJ_BODY, "r_foot"), id_of(model_, mjOBJ_BODY, "l_foot")};
-  weld_id_ = {id_of(model_, mjOBJ_EQUALITY, "r_foot_on_plate"),
-              id_of(model_, mjOBJ_EQUALITY, "l_foot_on_plate")};
-  weld_wrench_ = std::make_unique<mujoco::WeldWrench>(model_, pelvis_body_);
+  pelvis_body_ = id_of(engine_.model, mjOBJ_BODY, "pelvis");
+  hat_body_ = id_of(engine_.model, mjOBJ_BODY, "hat");
+  shoulder_site_ = id_of(engine_.model, mjOBJ_SITE, "shoulders");
+  foot_body_ = {id_of(engine_.model, mjOBJ_BODY, "r_foot"), id_of(engine_.model, mjOBJ_BODY, "l_foot")};
+  weld_id_ = {id_of(engine_.model, mjOBJ_EQUALITY, "r_foot_on_plate"),
+              id_of(engine_.model, mjOBJ_EQUALITY, "l_foot_on_plate")};
 
   // The belt sits at the upright centre-of-mass height (seed 001 §2.6.2: "close to the
   // center of mass"), as in rung 1.
-  mj_forward(model_, data_);
+  mj_forward(engine_.model, engine_.data);
   standing_com_ = com();
   standing_shoulders_ = shoulders();
   waist_above_pelvis_ = standing_com_.z - segments_.hip_z;
@@ -170,13 +144,14 @@ MujocoSubject::MujocoSubject(const config::Profile& profile, const SimOptions& o
   update_truth();
 }
 
-MujocoSubject::~MujocoSubject() {
-  mj_deleteData(data_);
-  mj_deleteModel(model_);
+MujocoSubject::~MujocoSubject() = default;
+
+std::unique_ptr<MujocoSubject> MujocoSubject::snapshot() const {
+  return std::unique_ptr<MujocoSubject>(new MujocoSubject(*this));
 }
 
-double MujocoSubject::hinge_angle(Hinge h) const { return data_->qpos[qpos_adr_[h_(h)]]; }
-double MujocoSubject::hinge_rate(Hinge h) const { return data_->qvel[dof_adr_[h_(h)]]; }
+double MujocoSubject::hinge_angle(Hinge h) const { return engine_.data->qpos[qpos_adr_[h_(h)]]; }
+double MujocoSubject::hinge_rate(Hinge h) const { return engine_.data->qvel[dof_adr_[h_(h)]]; }
 double MujocoSubject::muscle_moment(Hinge h) const { return muscle_moment_[h_(h)]; }
 
 void MujocoSubject::advance_to(Nanos t) {
@@ -285,13 +260,13 @@ void MujocoSubject::release() {
   // The welds are soft constraints that carry nothing at zero violation: let them take the
   // body's weight first, with the joints held in the reference posture (staff steadying the
   // subject), so that the first free step does not start with a drop into the welds.
-  mj_resetData(model_, data_);
+  mj_resetData(engine_.model, engine_.data);
   for (int i = 0; i < kWeldSettleSteps; ++i) {
-    mj_step(model_, data_);
-    for (std::size_t h = 0; h < kHingeCount; ++h) data_->qpos[qpos_adr_[h]] = 0.0;
-    for (int v = 0; v < model_->nv; ++v) data_->qvel[v] = 0.0;
+    mj_step(engine_.model, engine_.data);
+    for (std::size_t h = 0; h < kHingeCount; ++h) engine_.data->qpos[qpos_adr_[h]] = 0.0;
+    for (int v = 0; v < engine_.model->nv; ++v) engine_.data->qvel[v] = 0.0;
   }
-  mj_forward(model_, data_);
+  mj_forward(engine_.model, engine_.data);
   shoulder_reference_ = shoulders();
   target_at_release_mm_ = target_mm_;
   ue_.hold({}, {});
@@ -301,9 +276,9 @@ void MujocoSubject::release() {
 }
 
 void MujocoSubject::step_standing(Nanos t) {
-  mj_step1(model_, data_);
+  mj_step1(engine_.model, engine_.data);
   apply_forces();
-  mj_step2(model_, data_);
+  mj_step2(engine_.model, engine_.data);
   if (check_engine(t)) return;
   read_ground();
   update_truth();
@@ -351,13 +326,13 @@ void MujocoSubject::apply_forces() {
     muscle_moment_[h_(Hinge::lumbar_bend_left)] +=
         (s == kL ? 1.0 : -1.0) * m.at(side, MuscleDof::trunk_lateral);
   }
-  for (std::size_t h = 0; h < kHingeCount; ++h) data_->ctrl[h] = muscle_moment_[h];
+  for (std::size_t h = 0; h < kHingeCount; ++h) engine_.data->ctrl[h] = muscle_moment_[h];
 
   // Passive moments (rung 1's, sim/joint_moments.hpp) and the postural noise (rung 1's split:
   // half the ankle noise at each ankle, on the leg forward; half the hip noise at each hip,
   // flexing; the coronal noise an ab/adductor imbalance between the hips).
-  double* q = data_->qfrc_applied;
-  std::memset(q, 0, sizeof(double) * static_cast<std::size_t>(model_->nv));
+  double* q = engine_.data->qfrc_applied;
+  std::memset(q, 0, sizeof(double) * static_cast<std::size_t>(engine_.model->nv));
   const double ankle_noise = ankle_noise_.step(dt_s_);
   const double hip_noise = hip_noise_.step(dt_s_);
   const double coronal_noise = coronal_noise_.step(dt_s_);
@@ -406,16 +381,16 @@ void MujocoSubject::apply_forces() {
     const double force[3] = {walker_force_.x, walker_force_.y, walker_force_.z};
     const double torque[3] = {0.0, 0.0, 0.0};
     const double point[3] = {p.x, p.y, p.z};
-    mj_applyFT(model_, data_, force, torque, point, hat_body_, q);
+    mj_applyFT(engine_.model, engine_.data, force, torque, point, hat_body_, q);
   }
   if (pull_force_.x != 0.0 || pull_force_.y != 0.0) {
-    const double* r = data_->xmat + 9 * pelvis_body_;
-    const double* c = data_->xpos + 3 * pelvis_body_;
+    const double* r = engine_.data->xmat + 9 * pelvis_body_;
+    const double* c = engine_.data->xpos + 3 * pelvis_body_;
     const double point[3] = {c[0] + r[2] * waist_above_pelvis_, c[1] + r[5] * waist_above_pelvis_,
                              c[2] + r[8] * waist_above_pelvis_};
     const double force[3] = {pull_force_.x, pull_force_.y, 0.0};
     const double torque[3] = {0.0, 0.0, 0.0};
-    mj_applyFT(model_, data_, force, torque, point, pelvis_body_, q);
+    mj_applyFT(engine_.model, engine_.data, force, torque, point, pelvis_body_, q);
   }
 }
 
@@ -423,7 +398,7 @@ void MujocoSubject::read_ground() {
   const std::array<Vec2, 2> centre{profile_.plates.right_center_m, profile_.plates.left_center_m};
   double fz = 0.0, x = 0.0, y = 0.0;
   for (std::size_t s = 0; s < 2; ++s) {
-    foot_wrench_[s] = weld_wrench_->on_foot(model_, data_, weld_id_[s], centre[s]);
+    foot_wrench_[s] = engine_.weld_wrench().on_foot(engine_.model, engine_.data, weld_id_[s], centre[s]);
     const Wrench& w = foot_wrench_[s];
     fz += w.fz;
     x += centre[s].x * w.fz - w.my;
@@ -436,24 +411,24 @@ void MujocoSubject::read_ground() {
 bool MujocoSubject::check_engine(Nanos t) {
   std::string problem;
   for (const auto& [warning, what] : kFatalWarnings) {
-    if (data_->warning[warning].number > 0) {
+    if (engine_.data->warning[warning].number > 0) {
       problem = std::string(what) + " (" + mujoco::last_engine_message() + ")";
       break;
     }
   }
   if (problem.empty()) {
-    for (int i = 0; i < model_->nq && problem.empty(); ++i) {
-      if (!std::isfinite(data_->qpos[i])) problem = "the state is not finite";
+    for (int i = 0; i < engine_.model->nq && problem.empty(); ++i) {
+      if (!std::isfinite(engine_.data->qpos[i])) problem = "the state is not finite";
     }
-    for (int i = 0; i < model_->nv && problem.empty(); ++i) {
-      if (!std::isfinite(data_->qvel[i])) problem = "the state is not finite";
+    for (int i = 0; i < engine_.model->nv && problem.empty(); ++i) {
+      if (!std::isfinite(engine_.data->qvel[i])) problem = "the state is not finite";
     }
   }
   if (problem.empty()) {
-    for (int i = 0; i < data_->nefc; ++i) {
-      if (data_->efc_type[i] == mjCNSTR_EQUALITY && i % 6 < 3 &&
-          std::abs(data_->efc_pos[i]) > kWeldDriftLimitM) {
-        problem = "a foot's weld drifted " + fixed(std::abs(data_->efc_pos[i]) * 1000.0, 1) +
+    for (int i = 0; i < engine_.data->nefc; ++i) {
+      if (engine_.data->efc_type[i] == mjCNSTR_EQUALITY && i % 6 < 3 &&
+          std::abs(engine_.data->efc_pos[i]) > kWeldDriftLimitM) {
+        problem = "a foot's weld drifted " + fixed(std::abs(engine_.data->efc_pos[i]) * 1000.0, 1) +
                   " mm (constraint error growing)";
         break;
       }

@@ -34,7 +34,7 @@
 #include "config/profile.hpp"
 #include "sim/actuator.hpp"
 #include "sim/muscle.hpp"
-#include "sim/mujoco/foot_wrench.hpp"
+#include "sim/mujoco/engine.hpp"
 #include "sim/mujoco/mjcf_model.hpp"
 #include "sim/mujoco/segment_parameters.hpp"
 #include "sim/noise.hpp"
@@ -53,8 +53,12 @@ class MujocoSubject final : public Subject {
   // and noise scales as rung 1), or the engine's message if MuJoCo refuses the generated model.
   MujocoSubject(const config::Profile& profile, const SimOptions& options);
   ~MujocoSubject() override;
-  MujocoSubject(const MujocoSubject&) = delete;
   MujocoSubject& operator=(const MujocoSubject&) = delete;
+
+  // A copy that continues from this subject's present state, bit for bit, independently
+  // (the engine's data copied with mj_copyData, every muscle, arm, noise and sensor state
+  // copied): a settled snapshot to start perturbations from.
+  std::unique_ptr<MujocoSubject> snapshot() const;
 
   SubjectModel model() const override { return SubjectModel::three_d; }
   void advance_to(Nanos t) override;
@@ -80,11 +84,11 @@ class MujocoSubject final : public Subject {
 
   // For the model's own tests and for starting perturbations from a settled state.
   const mujoco::SegmentParameters& segments() const { return segments_; }
-  const mjModel_* engine_model_ptr() const { return model_; }
-  const mjData_* engine_data() const { return data_; }
+  const mjModel_* engine_model_ptr() const { return engine_.model; }
+  const mjData_* engine_data() const { return engine_.data; }
   // The engine's state, writable, for simulated engine faults (tests, fault injection): what
   // is written is seen by the next physics step's checks.
-  mjData_* engine_data_for_fault_injection() { return data_; }
+  mjData_* engine_data_for_fault_injection() { return engine_.data; }
   // Per hinge (mjcf_model.hpp order): angle and rate of the last step's state, and the muscle
   // moment the actuators applied.
   double hinge_angle(mujoco::Hinge h) const;
@@ -98,6 +102,7 @@ class MujocoSubject final : public Subject {
   std::vector<Vec2> sole_polygon(std::size_t side) const;
 
  private:
+  MujocoSubject(const MujocoSubject&) = default;  // snapshot()
   void step(Nanos t);
   void step_standing(Nanos t);
   void step_transfer(Nanos t);
@@ -129,14 +134,10 @@ class MujocoSubject final : public Subject {
   config::Profile profile_;
   SimOptions options_;
   mujoco::SegmentParameters segments_;
-  std::string mjcf_;
-  mjModel_* model_ = nullptr;
-  mjData_* data_ = nullptr;
   std::array<int, mujoco::kHingeCount> qpos_adr_{}, dof_adr_{};
   int hat_body_ = -1, pelvis_body_ = -1, shoulder_site_ = -1;
   std::array<int, 2> foot_body_{}, weld_id_{};
   double waist_above_pelvis_ = 0.0;  // where the belt pulls (upright centre-of-mass height)
-  std::unique_ptr<mujoco::WeldWrench> weld_wrench_;
 
   Nanos dt_ns_ = 0;
   double dt_s_ = 0.0;
@@ -148,6 +149,8 @@ class MujocoSubject final : public Subject {
   PullActuator actuator_;
   PosturalNoise ankle_noise_, hip_noise_, coronal_noise_;
   Rng sensor_rng_;
+  std::string mjcf_;
+  mujoco::Engine engine_;
   std::vector<Vec2> base_of_support_m_;
 
   SubjectPhase phase_ = SubjectPhase::seated;
