@@ -7,6 +7,7 @@ add_library(stance_app STATIC
   motion_signals.cpp
   recorder.cpp
   recording_file.cpp
+  recording_sidecar.cpp
   run_command.cpp
   scenario_checks.cpp
   scenario_command.cpp

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/check_config_command.hpp"
+#include "app/model_option.hpp"
 #include "app/run_command.hpp"
 #include "app/scenario_command.hpp"
 #include "app/trial_command.hpp"
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   run_cmd->add_flag("--no-walker", no_walker, "The simulated subject has no walker to hold");
+  app::add_model_option(*run_cmd, run.model, " (--drivers sim only)");
   run_cmd->add_flag("--paced", run.paced, "Pace the loop in real time (default: lock-step)");
   run_cmd->add_option("--rt-priority", run.rt_priority,
                       "Real-time runs (--paced, --interactive, --drivers can): the control loop "
@@ -93,6 +95,8 @@ int main(int argc, char** argv) {
   trial_cmd->add_option("--gain-scale", trial.gain_scale, "Multiply every PID gain by K")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  std::optional<sim::SubjectModel> trial_model;
+  app::add_model_option(*trial_cmd, trial_model);
   trial_cmd->add_option("--postures", postures_csv,
                         "Comma-separated subset of erect,forward,forward-right,forward-left");
   trial_cmd->add_option("--trials", trial.trials, "Trials per posture and condition (12 pulls each)")
@@ -115,6 +119,8 @@ int main(int argc, char** argv) {
       "scenario", "Run fault-injection scenario files (docs/scenarios.md) against the simulated "
                   "subject; PASS/FAIL per expectation, non-zero exit on any failure");
   scenario_cmd->add_option("files", scenario.files, "Scenario TOML files")->required();
+  app::add_model_option(*scenario_cmd, scenario.model,
+                        "; given, it overrides every file's [scenario] model");
   scenario_cmd->add_flag("--quiet", scenario.quiet, "Only the PASS/FAIL lines, not the events");
   scenario_cmd->add_option("--record", scenario_record,
                            "Write one CSV row per control tick (one scenario file only)");
@@ -150,6 +156,7 @@ int main(int argc, char** argv) {
           }
         }
       }
+      trial.model = trial_model.value_or(sim::SubjectModel::two_plane);
       return app::run_trial_command(trial);
     }
     if (*check_cmd) return app::check_config(check_file, check_limits);

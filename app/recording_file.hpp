@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "config/profile.hpp"
+#include "sim/subject.hpp"
 
 namespace stance::app {
 
@@ -30,6 +31,13 @@ struct RecordingSidecar {
   std::string subject;                  // profile's subject name
   std::string identity_hash;            // config::identity_hash of the profile recorded with
   std::string drivers;                  // "sim" or "can"
+  // "model": the simulated subject that ran ("two-plane" or "3d"); none (null) on hardware.
+  // A sidecar written before the key existed has none: read as two-plane for "sim" (rung 1
+  // was the only subject then), none for "can".
+  std::optional<sim::SubjectModel> model;
+  // "mjcf": for model 3d, the engine's model text (Subject::engine_model(), the MJCF generated
+  // from the profile), so the run can be rebuilt; required then, absent otherwise.
+  std::string mjcf;
 };
 
 std::filesystem::path sidecar_path(const std::filesystem::path& csv);  // csv + ".json"

@@ -114,11 +114,17 @@ bool seated_and_still(const states::Decision& d) {
 }
 
 // What `stance-design identify` must know about a recording that the CSV does not say: who
-// was recorded with which electrodes, and (simulated) with which seed.
-RecordingSidecar session_sidecar(const RunOptions& opt, const config::Profile& profile) {
+// was recorded with which electrodes, and (simulated) with which seed and subject model (for
+// rung 2 with the engine's model text, so the run can be rebuilt).
+RecordingSidecar session_sidecar(const RunOptions& opt, const config::Profile& profile,
+                                 const SimSession* sim_session) {
   RecordingSidecar s;
   s.stance_version = STANCE_VERSION;
-  if (opt.drivers != "can") s.seed = opt.seed;  // on hardware there is no simulated subject
+  if (sim_session != nullptr) {  // on hardware there is no simulated subject
+    s.seed = opt.seed;
+    s.model = sim_session->world().model();
+    s.mjcf = sim_session->world().engine_model();
+  }
   s.command_line = opt.command_line;
   s.subject = profile.subject.name;
   s.identity_hash = config::identity_hash(profile);
@@ -154,6 +160,7 @@ int run_session(const RunOptions& opt) {
   sim::SimOptions sim_options;
   sim_options.seed = opt.seed;
   sim_options.walker = opt.walker;
+  sim_options.model = opt.model.value_or(sim::SubjectModel::two_plane);
   LoopOptions loop_options;
   loop_options.stimulation = opt.stimulation;
   loop_options.gain_scale = opt.gain_scale;
@@ -171,6 +178,10 @@ int run_session(const RunOptions& opt) {
     throw std::runtime_error("--no-walker configures the simulated subject; with --drivers can "
                              "the subject is not simulated here (give it to stance-devsim)");
   }
+  if (can_drivers && opt.model) {
+    throw std::runtime_error("--model selects the simulated subject; with --drivers can the "
+                             "subject is not simulated here");
+  }
   std::unique_ptr<SimSession> sim_session;
   std::unique_ptr<SocketCanSession> can_session;
   if (can_drivers) {
@@ -182,7 +193,10 @@ int run_session(const RunOptions& opt) {
   Session& session = can_drivers ? static_cast<Session&>(*can_session) : *sim_session;
 
   std::unique_ptr<CsvRecorder> recorder;
-  if (!opt.record_file.empty()) recorder = start_recording(opt.record_file, profile, session_sidecar(opt, profile));
+  if (!opt.record_file.empty()) {
+    recorder = start_recording(opt.record_file, profile,
+                               session_sidecar(opt, profile, sim_session.get()));
+  }
   // The publisher owns its thread; the loop only offers (never blocks) and polls commands.
   const std::unique_ptr<telemetry::TelemetryPublisher> telemetry =
       telemetry::start_telemetry(telemetry_config, profile);
@@ -308,6 +322,7 @@ int run_session(const RunOptions& opt) {
     }
   }
   SessionSummary s = summary.finish();
+  if (sim_session) s.model = sim_session->world().model();
   if (can_session) {
     s.timing = summarize(can_session->can().timing(), opt.rt_priority);
   } else if (paced) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/control_loop.hpp"
+#include "sim/subject.hpp"
 #include "telemetry/telemetry_config.hpp"
 
 namespace stance::app {
@@ -17,6 +18,9 @@ struct RunOptions {
   StimulationMode stimulation = StimulationMode::feedback;
   double gain_scale = 1.0;  // multiplies every PID gain, as stance trial --gain-scale
   bool walker = true;
+  // --model: which simulated subject runs (default two-plane); not given: none was asked for,
+  // which is what a --drivers can session needs (its subject is not simulated here).
+  std::optional<sim::SubjectModel> model;
   bool paced = false;
   int rt_priority = 0;  // > 0: SCHED_FIFO at this priority with memory locked (app/realtime.hpp)
   bool interactive = false;

@@ -24,7 +24,8 @@ int run_scenario_command(const ScenarioCommandOptions& options, std::FILE* out, 
   std::size_t passed = 0;
   for (const std::string& file : options.files) {
     try {
-      const Scenario scenario = load_scenario(file);
+      Scenario scenario = load_scenario(file);
+      if (options.model) scenario.model = *options.model;
       const config::Profile profile = load_scenario_profile(scenario);
       ScenarioRunOptions run_options;
       if (options.record_file) run_options.record_file = *options.record_file;

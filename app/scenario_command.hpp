@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/subject.hpp"
+
 namespace stance::app {
 
 struct ScenarioCommandOptions {
@@ -15,6 +17,8 @@ struct ScenarioCommandOptions {
   bool quiet = false;  // no event list, only the PASS/FAIL lines and the verdicts
   std::optional<std::string> record_file;  // CSV of every control tick; one file only
   std::string command_line;  // as typed, for the recording's sidecar
+  // --model: overrides every file's [scenario] model when given.
+  std::optional<sim::SubjectModel> model;
 };
 
 int run_scenario_command(const ScenarioCommandOptions& options, std::FILE* out = stdout,

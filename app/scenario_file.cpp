@@ -40,7 +40,8 @@ void read_header(const toml::table& root, Scenario& s, Problems& p) {
     return;
   }
   Table t(*node->as_table(), "scenario", p,
-          {"subject", "seed", "duration_s", "description", "stimulation", "walker", "limits"});
+          {"subject", "seed", "duration_s", "description", "stimulation", "walker", "limits",
+           "model"});
   if (auto v = t.string("subject", true)) {
     if (v->empty()) t.problem("subject", "\"\"", "must name a profile (e.g. \"S1\") or a path");
     s.subject = *v;
@@ -70,6 +71,15 @@ void read_header(const toml::table& root, Scenario& s, Problems& p) {
     }
   }
   if (auto v = t.boolean("walker")) s.walker = *v;
+  if (auto v = t.string("model", false)) {
+    if (auto m = sim::parse_subject_model(*v)) {
+      s.model = *m;
+    } else {
+      t.problem("model", "\"" + *v + "\"",
+                "must be one of: two-plane (rung 1, the default), 3d (rung 2: MuJoCo "
+                "musculoskeletal model)");
+    }
+  }
   if (auto v = t.string("limits", false)) s.limits = fs::path(*v);
 }
 

@@ -16,6 +16,7 @@
 #include "safety/fault_action.hpp"
 #include "safety/flags.hpp"
 #include "sim/fault_injection/fault_spec.hpp"
+#include "sim/subject.hpp"
 #include "states/types.hpp"
 
 namespace stance::app {
@@ -64,6 +65,9 @@ struct Scenario {
   Nanos duration = 0;
   StimulationMode stimulation = StimulationMode::feedback;
   bool walker = true;
+  // [scenario] model: the simulated subject (default two-plane); `stance scenario --model`
+  // overrides it.
+  sim::SubjectModel model = sim::SubjectModel::two_plane;
   std::vector<ScenarioEvent> events;  // in time order (file order among equal times)
   std::vector<Expectation> expectations;
 

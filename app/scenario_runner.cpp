@@ -86,6 +86,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profil
   sim::SimOptions sim_options;
   sim_options.seed = scenario.seed;
   sim_options.walker = scenario.walker;
+  sim_options.model = scenario.model;
   LoopOptions loop_options;
   loop_options.stimulation = scenario.stimulation;
   SimSession session(profile, sim_options, loop_options,
@@ -107,6 +108,8 @@ ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profil
     sidecar.subject = profile.subject.name;
     sidecar.identity_hash = config::identity_hash(profile);
     sidecar.drivers = "sim";
+    sidecar.model = session.world().model();
+    sidecar.mjcf = session.world().engine_model();
     recorder = start_recording(*options.record_file, profile, sidecar);
   }
 
@@ -205,8 +208,9 @@ std::string event_line(const states::Event& e) {
 std::string format_report(const Scenario& s, const ScenarioRun& run, bool events) {
   std::string out = fmt::format("scenario {}\n", s.file.string());
   if (!s.description.empty()) out += fmt::format("  {}\n", s.description);
-  out += fmt::format("  subject {}, seed {}, {:g} s, {} ticks run, {} stalled\n", s.subject, s.seed,
-                     to_seconds(s.duration), run.ticks_run, run.ticks_stalled);
+  out += fmt::format("  subject {}, model {}, seed {}, {:g} s, {} ticks run, {} stalled\n",
+                     s.subject, sim::to_string(s.model), s.seed, to_seconds(s.duration),
+                     run.ticks_run, run.ticks_stalled);
   for (const ScenarioEvent& e : s.events) {
     if (e.fault) out += fmt::format("  fault    {}: {}\n", e.key, e.fault->describe());
   }

@@ -99,6 +99,8 @@ std::string to_json(const SessionSummary& s) {
   j["clamped_ticks"] = s.clamped_ticks;
   j["duration_s"] = s.duration_s;
   j["final_state"] = s.final_state;
+  j["model"] = s.model ? nlohmann::ordered_json(std::string(sim::to_string(*s.model)))
+                       : nlohmann::ordered_json();  // hardware: no simulated subject
   if (s.timing) {
     const SessionSummary::Timing& t = *s.timing;
     nlohmann::ordered_json tj;

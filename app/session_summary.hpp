@@ -8,6 +8,7 @@
 
 #include "app/tick_record.hpp"
 #include "app/tick_timing.hpp"
+#include "sim/subject.hpp"
 
 namespace stance::app {
 
@@ -23,6 +24,8 @@ struct SessionSummary {
   std::size_t clamped_ticks = 0;
   double duration_s = 0.0;
   std::string final_state;
+  // The simulated subject that ran (--model); none on hardware (--drivers can).
+  std::optional<sim::SubjectModel> model;
   // Paced runs only (lock-step has no deadlines): how late the ticks started and how long
   // their work took, in microseconds, and the loop's SCHED_FIFO priority (0: time-shared).
   struct Timing {

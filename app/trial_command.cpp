@@ -32,6 +32,7 @@ int run_trial_command(const TrialCommandOptions& o) {
   const SessionFactory factory = [&](protocol::Condition condition, std::uint64_t seed) {
     sim::SimOptions sim_options;
     sim_options.seed = seed;
+    sim_options.model = o.model;
     LoopOptions loop_options;
     loop_options.stimulation = condition == protocol::Condition::feedback
                                    ? StimulationMode::feedback
@@ -49,9 +50,10 @@ int run_trial_command(const TrialCommandOptions& o) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   const std::vector<protocol::Comparison> comparisons = protocol::compare(result.record);
-  std::printf("Subject %s, seed %llu, gain scale %g: %zu cycles, %zu unsettled pulls\n",
-              profile.subject.name.c_str(), static_cast<unsigned long long>(o.seed), o.gain_scale,
-              result.record.cycles.size(), result.record.unsettled.size());
+  std::printf("Subject %s, model %s, seed %llu, gain scale %g: %zu cycles, %zu unsettled pulls\n",
+              profile.subject.name.c_str(), std::string(sim::to_string(o.model)).c_str(),
+              static_cast<unsigned long long>(o.seed), o.gain_scale, result.record.cycles.size(),
+              result.record.unsettled.size());
   std::printf("%s", protocol::format_table4(result.record, comparisons).c_str());
   std::size_t falls = 0;
   for (const TrialQuiet& t : result.trials) falls += t.fell ? 1 : 0;
@@ -62,6 +64,7 @@ int run_trial_command(const TrialCommandOptions& o) {
   if (!o.csv_file.empty()) protocol::write_text_file(o.csv_file, protocol::cycles_csv(result.record));
   if (!o.json_file.empty()) {
     nlohmann::ordered_json j = protocol::to_json(result.record, comparisons);
+    j["model"] = std::string(sim::to_string(o.model));
     j["seed"] = o.seed;
     j["gain_scale"] = o.gain_scale;
     nlohmann::ordered_json trials = nlohmann::ordered_json::array();

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/subject.hpp"
+
 namespace stance::app {
 
 struct TrialCommandOptions {
@@ -12,6 +14,7 @@ struct TrialCommandOptions {
   std::string limits_file;
   std::uint64_t seed = 1;
   double gain_scale = 1.0;
+  sim::SubjectModel model = sim::SubjectModel::two_plane;  // --model: every trial's subject
   std::vector<std::string> postures{"erect", "forward", "forward-right", "forward-left"};
   std::size_t trials = 3;  // per posture and condition (seed 001 §2.7: 3 + 3)
   std::string csv_file;
