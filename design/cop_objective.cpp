@@ -16,12 +16,13 @@ namespace {
 bool is_ap_direction(PullDirection d) { return d == PullDirection::fo || d == PullDirection::ba; }
 
 app::ProtocolResult run_set(const config::Profile& profile, const EvaluationSet& set,
-                            protocol::Condition condition) {
+                            protocol::Condition condition, sim::SubjectModel model) {
   app::ProtocolResult all;
   for (const protocol::ProtocolPlan& plan : evaluation_plans(profile, set, condition)) {
     const app::SessionFactory factory = [&](protocol::Condition c, std::uint64_t seed) {
       sim::SimOptions sim_options;
       sim_options.seed = seed;
+      sim_options.model = model;
       app::LoopOptions loop_options;
       loop_options.stimulation = c == protocol::Condition::feedback
                                      ? app::StimulationMode::feedback
@@ -73,8 +74,9 @@ std::vector<protocol::ProtocolPlan> evaluation_plans(const config::Profile& prof
   return plans;
 }
 
-QuietBaseline measure_baseline(const config::Profile& profile, const EvaluationSet& set) {
-  const app::ProtocolResult r = run_set(profile, set, protocol::Condition::baseline);
+QuietBaseline measure_baseline(const config::Profile& profile, const EvaluationSet& set,
+                               sim::SubjectModel model) {
+  const app::ProtocolResult r = run_set(profile, set, protocol::Condition::baseline, model);
   for (const app::TrialQuiet& t : r.trials) {
     if (t.fell) {
       throw std::runtime_error(fmt::format(
@@ -92,6 +94,7 @@ QuietBaseline measure_baseline(const config::Profile& profile, const EvaluationS
         u.trial + 1, u.reason));
   }
   QuietBaseline b;
+  b.model = model;
   std::map<std::string, std::size_t> counts;
   for (const app::TrialQuiet& t : r.trials) {
     b.quiet_cop_rms_mm[t.posture] += t.quiet_cop_rms_mm;
@@ -124,7 +127,8 @@ config::Profile with_parameters(const config::Profile& profile,
 
 Evaluation evaluate_candidate(const config::Profile& candidate, const EvaluationSet& set,
                               const ObjectiveSpec& objective, const QuietBaseline& baseline) {
-  const app::ProtocolResult r = run_set(candidate, set, protocol::Condition::feedback);
+  const app::ProtocolResult r =
+      run_set(candidate, set, protocol::Condition::feedback, baseline.model);
   Evaluation e;
   double ue_sum = 0.0, cop_sum = 0.0, cop_weight = 0.0;
   for (const protocol::CycleRecord& c : r.record.cycles) {

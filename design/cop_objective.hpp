@@ -21,6 +21,7 @@
 #include "config/profile.hpp"
 #include "design/problem_file.hpp"
 #include "protocol/plan.hpp"
+#include "sim/subject.hpp"
 
 namespace stance::design {
 
@@ -35,12 +36,16 @@ std::vector<protocol::ProtocolPlan> evaluation_plans(const config::Profile& prof
 
 struct QuietBaseline {
   std::map<std::string, double> quiet_cop_rms_mm;  // per posture, mean over its trials
+  // The simulated subject it was measured on (--model): every candidate is run on the same
+  // one, so a controller is never judged against another rung's baseline.
+  sim::SubjectModel model = sim::SubjectModel::two_plane;
 };
 
-// Runs the baseline half of the set. Throws std::runtime_error naming what failed if the
+// Runs the baseline half of the set on the simulated subject `model`. Throws std::runtime_error naming what failed if the
 // subject falls or a pull goes unsettled: a subject that cannot stand at baseline on the set
 // cannot judge a controller (issue 12, "Bad input").
-QuietBaseline measure_baseline(const config::Profile& profile, const EvaluationSet& set);
+QuietBaseline measure_baseline(const config::Profile& profile, const EvaluationSet& set,
+                               sim::SubjectModel model = sim::SubjectModel::two_plane);
 
 struct Evaluation {
   double ue = 0.0;   // mean normalised max UE force change
@@ -59,6 +64,7 @@ config::Profile with_parameters(const config::Profile& profile,
                                 const std::vector<SearchedParameter>& parameters,
                                 const std::vector<double>& x);
 
+// Runs the feedback half of the set on baseline.model's subject.
 Evaluation evaluate_candidate(const config::Profile& candidate, const EvaluationSet& set,
                               const ObjectiveSpec& objective, const QuietBaseline& baseline);
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/model_option.hpp"
 #include "config/load.hpp"
 #include "config/model_bounds.hpp"
 #include "config/write_profile.hpp"
@@ -98,14 +99,14 @@ PreparedTune prepare_tune(const TuneCommandOptions& o) {
   auto context = std::make_shared<CopTuningContext>();
   context->profile = profile;
   context->problem = problem;
-  context->baseline = measure_baseline(profile, problem.set);
+  context->baseline = measure_baseline(profile, problem.set, o.model);
   t.context = context;
   t.problem = pagmo::problem(CopTuningProblem(context));
   t.identity = fmt::format(
-      "problem sha256 {}; subject {} (sha256 {}); arms {}; objective {}; seed {}; {} x {}",
-      t.problem_sha256, profile.subject.name, sha256_of_file(profile.source_file), o.arms,
-      to_string(problem.objective.kind), o.seed, problem.algorithm.name,
-      problem.algorithm.population);
+      "problem sha256 {}; subject {} (sha256 {}); model {}; arms {}; objective {}; seed {}; {} x {}",
+      t.problem_sha256, profile.subject.name, sha256_of_file(profile.source_file),
+      sim::to_string(o.model), o.arms, to_string(problem.objective.kind), o.seed,
+      problem.algorithm.name, problem.algorithm.population);
   return t;
 }
 
@@ -235,6 +236,7 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
   add("ue", number_text(best.ue));
   add("cop_rmsd_mm", number_text(best.cop));
   add("arms", toml_string(o.arms));
+  add("model", toml_string(std::string(sim::to_string(o.model))));
   add("algorithm", toml_string(problem.algorithm.name));
   add("population", std::to_string(problem.algorithm.population));
   add("seed", std::to_string(o.seed));
@@ -258,6 +260,7 @@ int run_tune_command(const TuneCommandOptions& o, const std::string& command_lin
 void register_tune_command(CLI::App& app, CommandContext& context) {
   auto o = std::make_shared<TuneCommandOptions>();
   auto budget = std::make_shared<std::size_t>(0);
+  auto model = std::make_shared<std::optional<sim::SubjectModel>>();
   CLI::App* cmd = app.add_subcommand(
       "tune", "Tune the CoP controller's gains in simulation on a problem file (issue 12 §3)");
   cmd->add_option("--subject", o->subject, "Profile name (config/subjects/) or path")->required();
@@ -277,8 +280,10 @@ void register_tune_command(CLI::App& app, CommandContext& context) {
                   "The subject's arm model: profile (as the profile has it), or the stiffest or "
                   "most compliant one config/model_bounds.toml allows; written into the result")
       ->check(CLI::IsMember({"profile", "stiffest", "compliant"}))->capture_default_str();
-  cmd->callback([o, budget, cmd, &context] {
+  app::add_model_option(*cmd, *model, "; every evaluation, the baseline's included");
+  cmd->callback([o, budget, model, cmd, &context] {
     if (cmd->count("--budget") > 0) o->budget = *budget;
+    o->model = model->value_or(sim::SubjectModel::two_plane);
     context.exit_code = run_tune_command(*o, context.command_line);
   });
 }

@@ -20,6 +20,7 @@
 
 #include "design/command_context.hpp"
 #include "design/tune_problem.hpp"
+#include "sim/subject.hpp"
 
 namespace stance::design {
 
@@ -40,6 +41,9 @@ struct TuneCommandOptions {
   // the benefit of CoP feedback depends on how the person uses the walker). Written into the
   // tuned profile's [upper_extremity] when not "profile".
   std::string arms = "profile";
+  // --model: the simulated subject every evaluation runs on; part of the checkpoint's
+  // identity and written into the tuned profile's [provenance].
+  sim::SubjectModel model = sim::SubjectModel::two_plane;
 };
 
 // Everything a tune evaluates with, built from the options alone, so every MPI rank can build

@@ -38,6 +38,7 @@ PostureStanding check_one(const config::Profile& profile, const config::Posture&
   out.seed = seed;
   sim::SimOptions sim_options;
   sim_options.seed = seed;
+  sim_options.model = o.model;
   app::LoopOptions loop_options;
   loop_options.stimulation = app::StimulationMode::baseline;
   app::SimSession session(profile, sim_options, loop_options);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "config/profile.hpp"
+#include "sim/subject.hpp"
 
 namespace stance::design {
 
@@ -27,6 +28,7 @@ struct BaselineStandingOptions {
   double max_walker_fraction_bw = 0.15;
   double timeout_s = 20.0;  // for each ramp to finish
   std::vector<std::uint64_t> seeds{101, 102};  // the subject's noise; one run each
+  sim::SubjectModel model = sim::SubjectModel::two_plane;  // the simulated subject (--model)
 };
 
 struct PostureStanding {

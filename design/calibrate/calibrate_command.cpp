@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "app/model_option.hpp"
 #include "config/load.hpp"
 #include "config/model_bounds.hpp"
 #include "config/write_profile.hpp"
@@ -27,6 +28,7 @@ struct CalibrateOptions {
   double step = 0.05;
   bool no_pairs = false;
   bool quiet = false;
+  std::optional<sim::SubjectModel> model;  // --model; not given: two-plane
 };
 
 std::string describe(const PostureStanding& r) {
@@ -86,6 +88,7 @@ int run(const CalibrateOptions& o, const CommandContext& context) {
   c.groups = o.groups;
   c.try_pairs = !o.no_pairs;
   c.standing.seeds = o.seeds;
+  c.standing.model = o.model.value_or(sim::SubjectModel::two_plane);
   if (!o.quiet) c.progress = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };
 
   const CalibrationResult r = calibrate_baseline(profile, o.postures, c);
@@ -125,6 +128,7 @@ int run(const CalibrateOptions& o, const CommandContext& context) {
                                "in all four postures with their baseline stimulation")},
       {"calibrated_groups", toml_string_array(r.groups)},
       {"strength_scale", toml_number(r.scale)},
+      {"model", toml_string(std::string(sim::to_string(c.standing.model)))},
       {"checks_run", toml_number(static_cast<double>(r.evaluations))},
       {"before", toml_string_array(lines_of(r.before))},
       {"after", toml_string_array(lines_of(r.after))},
@@ -164,6 +168,7 @@ void register_calibrate_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--step", o->step, "Step of the scales tried: 1 +- step, 1 +- 2 step, ...");
   cmd->add_flag("--no-pairs", o->no_pairs, "Do not try pairs of groups when no single one does");
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
+  app::add_model_option(*cmd, o->model, "; every check");
   cmd->callback([o, &context] { context.exit_code = run(*o, context); });
 }
 

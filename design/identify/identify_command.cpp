@@ -123,6 +123,14 @@ int run_identify_command(const IdentifyCommandOptions& o) {
     const config::Profile subject = config::load_profile_by_name(o.subject);
     const FitSelection selection = parse_fit_selection(o.fit);
     const app::Recording recording = app::Recording::load(o.record);
+    // The replay (replay.cpp) runs sim::World, rung 1: a recording of another rung's subject
+    // would be fitted with the wrong body.
+    if (recording.sidecar().model && *recording.sidecar().model != sim::SubjectModel::two_plane) {
+      throw IdentifyError(fmt::format(
+          "{}: recorded on the simulated subject model {} (its sidecar's \"model\"); identify "
+          "replays on the two-plane subject (rung 1) only",
+          o.record, sim::to_string(*recording.sidecar().model)));
+    }
     const std::string identity = config::identity_hash(subject);
     if (recording.sidecar().identity_hash != identity) {
       throw IdentifyError(fmt::format(
@@ -169,7 +177,8 @@ void register_identify_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "identify",
       "Fit the simulated subject's arms (UE model) and muscle strengths to one --record session; "
-      "writes a complete profile with [provenance]");
+      "writes a complete profile with [provenance]. The replay runs the two-plane subject "
+      "(rung 1) only: a recording whose sidecar says model 3d is refused");
   cmd->add_option("--subject", options->subject, "Subject profile (name or path) the recording is of")
       ->required();
   cmd->add_option("--record", options->record, "Recording (SESSION.csv with SESSION.csv.json)")->required();

@@ -2,8 +2,9 @@
 // `stance-design identify --subject S --record SESSION.csv --out FITTED.toml [--fit ue,strength]
 // [--seed N]` (issue 12 §2): fits the simulated subject's arms and strengths to one recording
 // and writes the fitted profile with its provenance. Exit codes: 0 written; 2 refused (a
-// recording of another subject, missing columns, pulls, quiet standing or sidecar, a bad
-// option) with the reason on stderr and nothing written.
+// recording of another subject, or of the 3-D subject, since the replay runs rung 1; missing
+// columns, pulls, quiet standing or sidecar; a bad option) with the reason on stderr and
+// nothing written.
 #include <cstdint>
 #include <optional>
 #include <string>
