@@ -42,7 +42,8 @@ struct RecordingSidecar {
 
 std::filesystem::path sidecar_path(const std::filesystem::path& csv);  // csv + ".json"
 // Writes the sidecar atomically (temporary file, rename). Throws std::runtime_error naming
-// the file.
+// the file when it cannot be written, std::invalid_argument (writing nothing) when its
+// model, drivers and mjcf disagree as read_sidecar would refuse.
 void write_sidecar(const std::filesystem::path& csv, const RecordingSidecar& sidecar);
 // Throws RecordingError naming the file and the key that is missing or wrong.
 RecordingSidecar read_sidecar(const std::filesystem::path& csv);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
 
 #include "app/recording_file.hpp"
@@ -147,6 +148,20 @@ std::filesystem::path sidecar_path(const std::filesystem::path& csv) {
 }
 
 void write_sidecar(const std::filesystem::path& csv, const RecordingSidecar& sidecar) {
+  // What read_sidecar would refuse is never written: a recording whose provenance cannot be
+  // read back could not be replayed or rebuilt.
+  if (sidecar.model.has_value() != (sidecar.drivers == "sim")) {
+    throw std::invalid_argument(fmt::format(
+        "recording sidecar '{}': a \"sim\" recording names its subject model, a \"can\" one "
+        "has none (drivers \"{}\", model {})",
+        sidecar_path(csv).string(), sidecar.drivers,
+        sidecar.model ? std::string(sim::to_string(*sidecar.model)) : "none"));
+  }
+  if ((sidecar.model == sim::SubjectModel::three_d) == sidecar.mjcf.empty()) {
+    throw std::invalid_argument(fmt::format(
+        "recording sidecar '{}': the engine's model text (mjcf) is kept exactly for model 3d",
+        sidecar_path(csv).string()));
+  }
   json doc;
   doc["format"] = sidecar.format;
   doc["stance_version"] = sidecar.stance_version;

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace {
 
 struct Result {
@@ -163,6 +165,103 @@ TEST(Cli, CommandScriptErrorsNameTheLine) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find(":2"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("levitate"), std::string::npos) << r.output;
+}
+
+// --model (issue 13, "Selection"). The two-plane subject is the default: naming it changes
+// nothing, byte for byte, in the recording and the summary.
+TEST(Cli, ModelTwoPlaneIsTheDefaultByteForByte) {
+  const auto plain_csv = tmp("model_default.csv"), named_csv = tmp("model_two_plane.csv");
+  const auto plain_json = tmp("model_default.json"), named_json = tmp("model_two_plane.json");
+  const std::string common = "run --subject S1 --seed 1 --duration 6 --quiet --no-telemetry";
+  ASSERT_EQ(run(common + " --record " + plain_csv.string() + " --summary-json " +
+                plain_json.string()).exit_code, 0);
+  const Result r = run(common + " --model two-plane --record " + named_csv.string() +
+                       " --summary-json " + named_json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = slurp(plain_csv);
+  EXPECT_GT(csv.size(), 10000u);
+  EXPECT_EQ(csv, slurp(named_csv));
+  EXPECT_EQ(slurp(plain_json), slurp(named_json));
+  EXPECT_EQ(nlohmann::json::parse(slurp(named_json))["model"], "two-plane");
+  for (const auto& csv_file : {plain_csv, named_csv}) {
+    const auto sidecar = nlohmann::json::parse(slurp(csv_file.string() + ".json"));
+    EXPECT_EQ(sidecar["model"], "two-plane");
+    EXPECT_FALSE(sidecar.contains("mjcf")) << "rung 1's model is the code at this version";
+  }
+}
+
+// A value that is not a subject model is a usage error on every simulating command (the exit
+// code CLI11 gives a refused value, as for --stimulation maybe), naming the option and the
+// values it takes; nothing starts.
+TEST(Cli, ABadModelIsRefusedOnEveryCommandNamingTheOptionAndItsValues) {
+  const auto record = tmp("never_model.csv");
+  std::filesystem::remove(record);
+  const auto scenario = std::string(STANCE_SOURCE_DIR) + "/config/scenarios/ack_after_cause_cleared.toml";
+  ASSERT_TRUE(std::filesystem::exists(scenario)) << scenario;
+  const int usage_error = run("run --stimulation maybe").exit_code;
+  EXPECT_EQ(usage_error, 105);
+  for (const std::string& args :
+       {"run --model 2d --duration 1 --no-telemetry --record " + record.string(),
+        std::string("trial --model 3D --postures erect --trials 1"),
+        "scenario --model rung2 " + scenario}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, usage_error) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("--model: '"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("allowed: two-plane (rung 1, default, fast) or 3d (rung 2: MuJoCo "
+                            "musculoskeletal model)"),
+              std::string::npos)
+        << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(record)) << "a refused option must not start a session";
+}
+
+TEST(Cli, HelpOfEverySimulatingCommandNamesBothModels) {
+  for (const char* command : {"run", "trial", "scenario"}) {
+    const Result r = run(std::string(command) + " --help");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.output.find("--model two-plane|3d"), std::string::npos) << command;
+    EXPECT_NE(r.output.find("two-plane (rung 1, default, fast) or 3d (rung 2: MuJoCo "
+                            "musculoskeletal model)"),
+              std::string::npos)
+        << command << ": " << r.output;
+  }
+}
+
+// --model selects the simulated subject; a CAN session has none here, so it is refused before
+// any interface is opened.
+TEST(Cli, ModelIsRefusedWithCanDrivers) {
+  const Result r = run("run --drivers can --can-if stance-no-such-if --model two-plane --no-telemetry");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("--model selects the simulated subject; with --drivers can"),
+            std::string::npos)
+      << r.output;
+}
+
+// 3d is one of the values: it reaches the subject factory (not a usage error), and a run that
+// starts keeps the engine's model text beside its recording.
+TEST(Cli, Model3dIsAcceptedAndARunKeepsItsEngineModel) {
+  const auto csv = tmp("model_3d.csv");
+  std::filesystem::remove(csv);
+  std::filesystem::remove(csv.string() + ".json");
+  const Result r =
+      run("run --model 3d --duration 0.5 --quiet --no-telemetry --record " + csv.string());
+  EXPECT_NE(r.exit_code, 105) << r.output;
+  if (r.exit_code == 0) {
+    const auto sidecar = nlohmann::json::parse(slurp(csv.string() + ".json"));
+    EXPECT_EQ(sidecar["model"], "3d");
+    ASSERT_TRUE(sidecar["mjcf"].is_string());
+    EXPECT_NE(sidecar["mjcf"].get<std::string>().find("<mujoco"), std::string::npos);
+  } else {
+    EXPECT_FALSE(std::filesystem::exists(csv)) << "a subject that cannot be built starts nothing";
+  }
+}
+
+TEST(Cli, TrialJsonSaysWhichModelRan) {
+  const auto j = tmp("trial_model.json");
+  const Result r = run("trial --model two-plane --postures erect --trials 1 --quiet --json " + j.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Subject S1, model two-plane, seed 1"), std::string::npos) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(slurp(j))["model"], "two-plane");
 }
 
 }  // namespace

@@ -68,6 +68,7 @@ RecordingSidecar example_sidecar(const config::Profile& p) {
   s.subject = p.subject.name;
   s.identity_hash = config::identity_hash(p);
   s.drivers = "sim";
+  s.model = sim::SubjectModel::two_plane;
   return s;
 }
 
@@ -157,6 +158,8 @@ TEST(RecordingFile, RunRecordWritesTheSidecarWithSeedSubjectAndIdentity) {
   EXPECT_EQ(doc["subject"], "S1");
   EXPECT_EQ(doc["identity_hash"], config::identity_hash(config::load_profile_by_name("S1")));
   EXPECT_EQ(doc["drivers"], "sim");
+  EXPECT_EQ(doc["model"], "two-plane");
+  EXPECT_FALSE(doc.contains("mjcf"));
   EXPECT_FALSE(fs::exists(dir / "X.csv.json.tmp")) << "the temporary file was renamed";
 
   const Recording r = Recording::load(csv);
@@ -428,6 +431,7 @@ TEST(RecordingFile, SidecarRoundTripsAndHardwareHasNoSeed) {
   RecordingSidecar s = example_sidecar(config::load_profile_by_name("S1"));
   s.seed.reset();
   s.drivers = "can";
+  s.model.reset();  // no simulated subject
   s.command_line = "stance run --drivers can --record \"odd name\".csv";
   write_sidecar(csv, s);
   EXPECT_TRUE(json::parse(slurp(sidecar_path(csv)))["seed"].is_null());
@@ -443,6 +447,91 @@ TEST(RecordingFile, SidecarRoundTripsAndHardwareHasNoSeed) {
   s.seed = 18446744073709551615ULL;  // the whole seed range survives JSON
   write_sidecar(csv, s);
   EXPECT_EQ(read_sidecar(csv).seed, std::optional<std::uint64_t>(18446744073709551615ULL));
+}
+
+// "model" (issue 13): which simulated subject ran, and for the 3-D one the engine's model text.
+TEST(RecordingFile, SidecarModelRoundTripsWithTheEngineModelFor3d) {
+  const fs::path dir = fresh_dir();
+  const fs::path csv = dir / "m.csv";
+  RecordingSidecar s = example_sidecar(config::load_profile_by_name("S1"));
+  s.model = sim::SubjectModel::two_plane;
+  write_sidecar(csv, s);
+  EXPECT_EQ(json::parse(slurp(sidecar_path(csv)))["model"], "two-plane");
+  EXPECT_EQ(read_sidecar(csv).model, sim::SubjectModel::two_plane);
+  EXPECT_TRUE(read_sidecar(csv).mjcf.empty());
+
+  s.model = sim::SubjectModel::three_d;
+  s.mjcf = "<mujoco model=\"S1\">\n  <option timestep=\"0.001\"/>\n</mujoco>\n";
+  write_sidecar(csv, s);
+  const json doc = json::parse(slurp(sidecar_path(csv)));
+  EXPECT_EQ(doc["model"], "3d");
+  EXPECT_EQ(doc["mjcf"], s.mjcf);
+  const RecordingSidecar back = read_sidecar(csv);
+  EXPECT_EQ(back.model, sim::SubjectModel::three_d);
+  EXPECT_EQ(back.mjcf, s.mjcf);
+
+  s.drivers = "can";  // hardware: no simulated subject, "model" is null
+  s.seed.reset();
+  s.model.reset();
+  s.mjcf.clear();
+  write_sidecar(csv, s);
+  EXPECT_TRUE(json::parse(slurp(sidecar_path(csv)))["model"].is_null());
+  EXPECT_FALSE(read_sidecar(csv).model.has_value());
+
+  // Provenance that could not be read back is not written: the file keeps what it had.
+  const std::string before = slurp(sidecar_path(csv));
+  RecordingSidecar no_mjcf = example_sidecar(config::load_profile_by_name("S1"));
+  no_mjcf.model = sim::SubjectModel::three_d;
+  EXPECT_THROW(write_sidecar(csv, no_mjcf), std::invalid_argument);
+  RecordingSidecar sim_without_model = example_sidecar(config::load_profile_by_name("S1"));
+  sim_without_model.model.reset();
+  EXPECT_THROW(write_sidecar(csv, sim_without_model), std::invalid_argument);
+  EXPECT_EQ(slurp(sidecar_path(csv)), before);
+}
+
+// A format-1 sidecar written before "model" existed still loads: a simulated session then
+// ran the two-plane subject, a hardware one none.
+TEST(RecordingFile, SidecarWithoutModelIsAnOlderRecordingOfTheTwoPlaneSubject) {
+  const fs::path dir = fresh_dir();
+  const config::Profile p = config::load_profile_by_name("S1");
+  const fs::path csv = write_recording(dir, p, tricky_records(p));
+  json doc = json::parse(slurp(sidecar_path(csv)));
+  doc.erase("model");
+  spit(sidecar_path(csv), doc.dump());
+  const Recording r = Recording::load(csv);
+  EXPECT_EQ(r.sidecar().format, 1);
+  EXPECT_EQ(r.sidecar().model, sim::SubjectModel::two_plane);
+  doc["drivers"] = "can";
+  doc["seed"] = nullptr;
+  spit(sidecar_path(csv), doc.dump());
+  EXPECT_FALSE(read_sidecar(csv).model.has_value());
+}
+
+TEST(RecordingFile, SidecarWithABadOrInconsistentModelIsRefusedNamingTheKey) {
+  const fs::path dir = fresh_dir();
+  const config::Profile p = config::load_profile_by_name("S1");
+  const fs::path csv = write_recording(dir, p, tricky_records(p));
+  const fs::path side = sidecar_path(csv);
+  const json good = json::parse(slurp(side));
+  ASSERT_EQ(good["model"], "two-plane");
+  const auto refusal_with = [&](const json& changes) {
+    json doc = good;
+    for (const auto& [key, value] : changes.items()) doc[key] = value;
+    spit(side, doc.dump());
+    return load_error(csv);
+  };
+  EXPECT_EQ(refusal_with({{"model", "3-d"}}),
+            side.string() + ": \"model\" must be \"two-plane\", \"3d\" or null (hardware), not \"3-d\"");
+  EXPECT_NE(refusal_with({{"model", 2}}).find("\"model\" must be"), std::string::npos);
+  EXPECT_EQ(refusal_with({{"model", "3d"}}),
+            side.string() + ": no \"mjcf\" key (a model \"3d\" recording keeps the engine's model text)");
+  EXPECT_NE(refusal_with({{"model", "3d"}, {"mjcf", ""}}).find("\"mjcf\" must be the MJCF text"),
+            std::string::npos);
+  EXPECT_NE(refusal_with({{"mjcf", "<mujoco/>"}}).find("\"mjcf\" belongs to a model \"3d\" recording only"),
+            std::string::npos);
+  EXPECT_NE(refusal_with({{"model", nullptr}}).find("\"model\" is null but \"drivers\" is \"sim\""),
+            std::string::npos);
+  EXPECT_NE(refusal_with({{"drivers", "can"}}).find("\"drivers\" is \"can\""), std::string::npos);
 }
 
 TEST(RecordingFile, UnwritableSidecarIsAnErrorNamingTheFile) {

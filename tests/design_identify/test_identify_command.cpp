@@ -44,6 +44,7 @@ fs::path write_recording(const std::string& name, const std::string& script, dou
   side.subject = s1().subject.name;
   side.identity_hash = config::identity_hash(s1());
   side.drivers = "sim";
+  side.model = sim::SubjectModel::two_plane;
   app::write_sidecar(csv, side);
   return csv;
 }

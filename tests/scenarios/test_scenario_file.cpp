@@ -305,5 +305,38 @@ TEST_F(ScenarioFile, EveryFlagNameIsAcceptedAsAnExpectation) {
                    .empty());
 }
 
+// [scenario] model (issue 13, "Selection"): which simulated subject the scenario runs.
+TEST_F(ScenarioFile, ModelDefaultsToTwoPlaneAndNamesEitherRung) {
+  const std::string body = R"(
+[[expect]]
+always = "pw_within_limits"
+)";
+  EXPECT_EQ(load_scenario(write(kHeader + body, "default.toml")).model, sim::SubjectModel::two_plane);
+  EXPECT_EQ(load_scenario(write(kHeader + "model = \"two-plane\"\n" + body, "two.toml")).model,
+            sim::SubjectModel::two_plane);
+  EXPECT_EQ(load_scenario(write(kHeader + "model = \"3d\"\n" + body, "3d.toml")).model,
+            sim::SubjectModel::three_d);
+}
+
+TEST_F(ScenarioFile, ABadModelIsRefusedNamingFileKeyValueAndTheAllowedValues) {
+  const std::string body = R"(
+[[expect]]
+always = "pw_within_limits"
+)";
+  for (const auto& [value, rule_part] :
+       {std::pair<std::string, std::string>{"\"3-d\"", "must be one of: two-plane"},
+        {"\"Two-Plane\"", "must be one of: two-plane"},
+        {"3", "must be a string"}}) {
+    const auto ps = problems(kHeader + "model = " + value + "\n" + body);
+    const config::ConfigProblem* p = find(ps, "scenario.model");
+    ASSERT_NE(p, nullptr) << value;
+    EXPECT_EQ(p->value, value);
+    EXPECT_NE(p->rule.find(rule_part), std::string::npos) << p->rule;
+    if (value != "3") {
+      EXPECT_NE(p->rule.find("3d (rung 2"), std::string::npos) << p->rule;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace stance::app

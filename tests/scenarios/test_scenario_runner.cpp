@@ -35,12 +35,14 @@ class ScenarioRunner : public ::testing::Test {
     return run_scenario(scenario_, profile_);
   }
   // Runs the command on files and returns (exit status, stdout).
-  std::pair<int, std::string> command(std::vector<std::string> files, bool quiet = true) {
+  std::pair<int, std::string> command(std::vector<std::string> files, bool quiet = true,
+                                      std::optional<sim::SubjectModel> model = std::nullopt) {
     std::FILE* out = std::tmpfile();
     std::FILE* err = std::tmpfile();
     ScenarioCommandOptions o;
     o.files = std::move(files);
     o.quiet = quiet;
+    o.model = model;
     const int status = run_scenario_command(o, out, err);
     std::string text;
     for (std::FILE* f : {out, err}) {
@@ -207,6 +209,25 @@ TEST_F(ScenarioRunner, TheCommandExitsZeroOneOrTwo) {
   EXPECT_NE(invalid_out.find("result: PASS"), std::string::npos);  // the good file still ran
 
   EXPECT_EQ(command({}).first, 2);
+}
+
+// `stance scenario --model` overrides the file's [scenario] model: a file that asks for the
+// 3-D subject runs on the two-plane one when the command line says so, with the same result
+// as the file without the key, and the report says which subject ran.
+TEST_F(ScenarioRunner, TheCommandLinesModelOverridesTheFiles) {
+  const fs::path plain = write("plain.toml", kStandEstop);
+  std::string asks_3d = kStandEstop;
+  asks_3d.insert(asks_3d.find("seed = 3"), "model = \"3d\"\n");
+  const fs::path three_d = write("three_d.toml", asks_3d);
+  ASSERT_EQ(load_scenario(three_d).model, sim::SubjectModel::three_d);
+
+  auto [plain_status, plain_out] = command({plain.string()});
+  auto [status, out] = command({three_d.string()}, true, sim::SubjectModel::two_plane);
+  EXPECT_EQ(plain_status, 0) << plain_out;
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("subject S1, model two-plane, seed 3"), std::string::npos) << out;
+  // Everything after the file name is the same run.
+  EXPECT_EQ(out.substr(out.find('\n')), plain_out.substr(plain_out.find('\n')));
 }
 
 }  // namespace
