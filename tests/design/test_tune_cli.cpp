@@ -75,6 +75,9 @@ TEST(TuneCli, BadInputIsRefusedWithExitCode2AndNothingWritten) {
                  small_problem("[parameters.ml]\nkp = [0.0, 0.004]\n", "name = \"pso_gen\"\npopulation = 4\nbudget = 0\n"),
                  "", "algorithm.budget = 0");
   expect_refused("budget_option_zero", small_problem(), "--budget 0", "--budget 0");
+  expect_refused("bad_model", small_problem(), "--model 3-d",
+                 "--model: '3-d' is not a simulated subject model; allowed: two-plane (rung 1, "
+                 "default, fast) or 3d (rung 2: MuJoCo musculoskeletal model)");
   expect_refused("budget_below_population", small_problem(), "--budget 3", "at least the population");
   expect_refused("report_seed",
                  small_problem("[parameters.ml]\nkp = [0.0, 0.004]\n", "name = \"pso_gen\"\npopulation = 4\nbudget = 12\n",
@@ -123,6 +126,7 @@ TEST(TuneCli, WritesALoadableTunedProfileWithProvenanceAndConvergence) {
     EXPECT_EQ(prov.count(key), 1u) << key;
   }
   EXPECT_EQ(prov["evaluations"], "12");
+  EXPECT_EQ(prov["model"], "\"two-plane\"");  // the simulated subject tuned on (--model)
   // The CSV: a header and one row per evaluation; the profile's gains are its best feasible row.
   const std::string text = slurp(csv);
   std::istringstream lines(text);

@@ -68,12 +68,14 @@ TEST(CalibrateCommand, WritesTheCalibratedProfileWithItsProvenance) {
     EXPECT_EQ(m.strength_scale, gs ? 0.8 : 1.0) << m.name;
   }
   ASSERT_TRUE(p.provenance.has_value());
-  std::string groups, command;
+  std::string groups, command, model;
   for (const auto& [k, v] : p.provenance->entries) {
     if (k == "calibrated_groups") groups = v;
     if (k == "command_line") command = v;
+    if (k == "model") model = v;
   }
   EXPECT_NE(groups.find("gs"), std::string::npos);
+  EXPECT_EQ(model, "\"two-plane\"");  // the simulated subject it was calibrated on (--model)
   EXPECT_NE(command.find("calibrate-baseline"), std::string::npos);
 }
 
@@ -88,6 +90,9 @@ TEST(CalibrateCommand, BadInputIsRefusedWithExitTwoAndNothingWritten) {
       {subject.string() + " --groups xx", "no muscle of S2 is in group 'xx'"},
       {subject.string() + " --postures sideways", "'sideways' is not a posture of S2"},
       {subject.string() + " --step 0", "--step must be in (0, 0.5]"},
+      {subject.string() + " --model 3-d",
+       "--model: '3-d' is not a simulated subject model; allowed: two-plane (rung 1, default, "
+       "fast) or 3d (rung 2: MuJoCo musculoskeletal model)"},
       {(dir / "missing.toml").string(), "missing.toml"},
   };
   for (const Case& c : cases) {

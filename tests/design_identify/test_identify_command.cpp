@@ -127,6 +127,21 @@ TEST(IdentifyCommand, RefusesARecordingWithoutItsSidecar) {
   expect_refused(identify_file(csv, out), out, "no_sidecar.csv.json");
 }
 
+// identify replays on the two-plane subject (rung 1) only: a recording of the 3-D subject
+// is refused before any fit, naming the file and the sidecar's model.
+TEST(IdentifyCommand, RefusesARecordingOfThe3dSubject) {
+  const fs::path csv = write_recording("three_d.csv", kShort, 12.0);
+  app::RecordingSidecar side = app::read_sidecar(csv);
+  side.model = sim::SubjectModel::three_d;
+  side.mjcf = "<mujoco model=\"S1\"/>\n";
+  app::write_sidecar(csv, side);
+  const fs::path out = scratch("three_d_fitted.toml");
+  fs::remove(out);
+  expect_refused(identify_file(csv, out), out,
+                 csv.string() + ": recorded on the simulated subject model 3d (its sidecar's "
+                                "\"model\"); identify replays on the two-plane subject (rung 1) only");
+}
+
 TEST(IdentifyCommand, RefusesAnUnknownParameterSet) {
   const fs::path csv = write_recording("bad_fit.csv", kShort, 12.0);
   IdentifyCommandOptions o;
