@@ -183,6 +183,36 @@ TEST(TuneCli, TheStiffestArmsOfTheModelBoundsAreTunedWithAndWrittenIntoTheResult
   EXPECT_EQ(plain_prov["arms"], "\"profile\"");
 }
 
+// --model (issue 13): two-plane is the default, evaluation for evaluation; every simulating
+// subcommand's help names both subjects, and identify's says it replays on rung 1 only.
+TEST(TuneCli, ModelTwoPlaneIsTheDefaultEvaluationForEvaluation) {
+  const auto problem = write_text("model.toml", small_problem());
+  const auto plain = temp_path("model_plain.csv"), named = temp_path("model_named.csv");
+  ASSERT_EQ(run(tune_args(problem, temp_path("model_plain.toml"), "--convergence " + plain.string())).exit_code, 0);
+  const Result r = run(tune_args(problem, temp_path("model_named.toml"),
+                                 "--model two-plane --convergence " + named.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(slurp(plain).empty());
+  EXPECT_EQ(slurp(plain), slurp(named));
+}
+
+TEST(TuneCli, HelpSaysWhichSimulatedSubjectsEachSubcommandRuns) {
+  for (const char* command : {"tune", "calibrate-baseline"}) {
+    const Result r = run(std::string(command) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << command;
+    EXPECT_NE(r.output.find("--model two-plane|3d"), std::string::npos) << command << r.output;
+    EXPECT_NE(r.output.find("two-plane (rung 1, default, fast) or 3d (rung 2: MuJoCo "
+                            "musculoskeletal model)"),
+              std::string::npos)
+        << command << ": " << r.output;
+  }
+  const Result identify = run("identify --help");
+  EXPECT_EQ(identify.output.find("--model"), std::string::npos) << identify.output;
+  EXPECT_NE(identify.output.find("The replay runs the two-plane subject (rung 1) only"),
+            std::string::npos)
+      << identify.output;
+}
+
 TEST(TuneCli, OneOrTwoThreadsGiveTheSameAnswer) {
   const auto problem = write_text("threads.toml", small_problem());
   const auto csv1 = temp_path("threads1.csv"), csv2 = temp_path("threads2.csv");
