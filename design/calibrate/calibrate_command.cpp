@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -91,7 +92,16 @@ int run(const CalibrateOptions& o, const CommandContext& context) {
   c.standing.model = o.model.value_or(sim::SubjectModel::two_plane);
   if (!o.quiet) c.progress = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };
 
-  const CalibrationResult r = calibrate_baseline(profile, o.postures, c);
+  CalibrationResult r;
+  try {
+    r = calibrate_baseline(profile, o.postures, c);
+  } catch (const config::ConfigError& e) {  // a profile the chosen subject cannot be built from
+    std::fprintf(stderr, "calibrate-baseline refused; nothing was written:\n%s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // e.g. a --model this build cannot simulate
+    std::fprintf(stderr, "calibrate-baseline refused; nothing was written:\n%s\n", e.what());
+    return 2;
+  }
   std::printf("Before (strength scale 1):\n");
   for (const std::string& l : lines_of(r.before)) std::printf("  %s\n", l.c_str());
   if (!r.needed) {
