@@ -103,10 +103,15 @@ PreparedTune prepare_tune(const TuneCommandOptions& o) {
   t.context = context;
   t.problem = pagmo::problem(CopTuningProblem(context));
   t.identity = fmt::format(
-      "problem sha256 {}; subject {} (sha256 {}); model {}; arms {}; objective {}; seed {}; {} x {}",
-      t.problem_sha256, profile.subject.name, sha256_of_file(profile.source_file),
-      sim::to_string(o.model), o.arms, to_string(problem.objective.kind), o.seed,
-      problem.algorithm.name, problem.algorithm.population);
+      "problem sha256 {}; subject {} (sha256 {}); arms {}; objective {}; seed {}; {} x {}",
+      t.problem_sha256, profile.subject.name, sha256_of_file(profile.source_file), o.arms,
+      to_string(problem.objective.kind), o.seed, problem.algorithm.name,
+      problem.algorithm.population);
+  // Another subject model is another tune. Rung 1's identity keeps the text it had before
+  // --model existed, so a checkpoint written then (every one of them rung 1's) still resumes.
+  if (o.model != sim::SubjectModel::two_plane) {
+    t.identity += fmt::format("; model {}", sim::to_string(o.model));
+  }
   return t;
 }
 
