@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "config/profile.hpp"
+#include "sim/subject.hpp"
 
 namespace stance::app {
 
@@ -30,11 +31,19 @@ struct RecordingSidecar {
   std::string subject;                  // profile's subject name
   std::string identity_hash;            // config::identity_hash of the profile recorded with
   std::string drivers;                  // "sim" or "can"
+  // "model": the simulated subject that ran ("two-plane" or "3d"); none (null) on hardware.
+  // A sidecar written before the key existed has none: read as two-plane for "sim" (rung 1
+  // was the only subject then), none for "can".
+  std::optional<sim::SubjectModel> model;
+  // "mjcf": for model 3d, the engine's model text (Subject::engine_model(), the MJCF generated
+  // from the profile), so the run can be rebuilt; required then, absent otherwise.
+  std::string mjcf;
 };
 
 std::filesystem::path sidecar_path(const std::filesystem::path& csv);  // csv + ".json"
 // Writes the sidecar atomically (temporary file, rename). Throws std::runtime_error naming
-// the file.
+// the file when it cannot be written, std::invalid_argument (writing nothing) when its
+// model, drivers and mjcf disagree as read_sidecar would refuse.
 void write_sidecar(const std::filesystem::path& csv, const RecordingSidecar& sidecar);
 // Throws RecordingError naming the file and the key that is missing or wrong.
 RecordingSidecar read_sidecar(const std::filesystem::path& csv);

@@ -75,6 +75,9 @@ TEST(TuneCli, BadInputIsRefusedWithExitCode2AndNothingWritten) {
                  small_problem("[parameters.ml]\nkp = [0.0, 0.004]\n", "name = \"pso_gen\"\npopulation = 4\nbudget = 0\n"),
                  "", "algorithm.budget = 0");
   expect_refused("budget_option_zero", small_problem(), "--budget 0", "--budget 0");
+  expect_refused("bad_model", small_problem(), "--model 3-d",
+                 "--model: '3-d' is not a simulated subject model; allowed: two-plane (rung 1, "
+                 "default, fast) or 3d (rung 2: MuJoCo musculoskeletal model)");
   expect_refused("budget_below_population", small_problem(), "--budget 3", "at least the population");
   expect_refused("report_seed",
                  small_problem("[parameters.ml]\nkp = [0.0, 0.004]\n", "name = \"pso_gen\"\npopulation = 4\nbudget = 12\n",
@@ -123,6 +126,7 @@ TEST(TuneCli, WritesALoadableTunedProfileWithProvenanceAndConvergence) {
     EXPECT_EQ(prov.count(key), 1u) << key;
   }
   EXPECT_EQ(prov["evaluations"], "12");
+  EXPECT_EQ(prov["model"], "\"two-plane\"");  // the simulated subject tuned on (--model)
   // The CSV: a header and one row per evaluation; the profile's gains are its best feasible row.
   const std::string text = slurp(csv);
   std::istringstream lines(text);
@@ -177,6 +181,36 @@ TEST(TuneCli, TheStiffestArmsOfTheModelBoundsAreTunedWithAndWrittenIntoTheResult
                                                 plain_tuned.provenance->entries.end());
   EXPECT_NE(prov["objective_value"], plain_prov["objective_value"]);
   EXPECT_EQ(plain_prov["arms"], "\"profile\"");
+}
+
+// --model (issue 13): two-plane is the default, evaluation for evaluation; every simulating
+// subcommand's help names both subjects, and identify's says it replays on rung 1 only.
+TEST(TuneCli, ModelTwoPlaneIsTheDefaultEvaluationForEvaluation) {
+  const auto problem = write_text("model.toml", small_problem());
+  const auto plain = temp_path("model_plain.csv"), named = temp_path("model_named.csv");
+  ASSERT_EQ(run(tune_args(problem, temp_path("model_plain.toml"), "--convergence " + plain.string())).exit_code, 0);
+  const Result r = run(tune_args(problem, temp_path("model_named.toml"),
+                                 "--model two-plane --convergence " + named.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(slurp(plain).empty());
+  EXPECT_EQ(slurp(plain), slurp(named));
+}
+
+TEST(TuneCli, HelpSaysWhichSimulatedSubjectsEachSubcommandRuns) {
+  for (const char* command : {"tune", "calibrate-baseline"}) {
+    const Result r = run(std::string(command) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << command;
+    EXPECT_NE(r.output.find("--model two-plane|3d"), std::string::npos) << command << r.output;
+    EXPECT_NE(r.output.find("two-plane (rung 1, default, fast) or 3d (rung 2: MuJoCo "
+                            "musculoskeletal model)"),
+              std::string::npos)
+        << command << ": " << r.output;
+  }
+  const Result identify = run("identify --help");
+  EXPECT_EQ(identify.output.find("--model"), std::string::npos) << identify.output;
+  EXPECT_NE(identify.output.find("The replay runs the two-plane subject (rung 1) only"),
+            std::string::npos)
+      << identify.output;
 }
 
 TEST(TuneCli, OneOrTwoThreadsGiveTheSameAnswer) {

@@ -44,6 +44,7 @@ fs::path write_recording(const std::string& name, const std::string& script, dou
   side.subject = s1().subject.name;
   side.identity_hash = config::identity_hash(s1());
   side.drivers = "sim";
+  side.model = sim::SubjectModel::two_plane;
   app::write_sidecar(csv, side);
   return csv;
 }
@@ -124,6 +125,21 @@ TEST(IdentifyCommand, RefusesARecordingWithoutItsSidecar) {
   fs::remove(app::sidecar_path(csv));
   const fs::path out = scratch("no_sidecar_fitted.toml");
   expect_refused(identify_file(csv, out), out, "no_sidecar.csv.json");
+}
+
+// identify replays on the two-plane subject (rung 1) only: a recording of the 3-D subject
+// is refused before any fit, naming the file and the sidecar's model.
+TEST(IdentifyCommand, RefusesARecordingOfThe3dSubject) {
+  const fs::path csv = write_recording("three_d.csv", kShort, 12.0);
+  app::RecordingSidecar side = app::read_sidecar(csv);
+  side.model = sim::SubjectModel::three_d;
+  side.mjcf = "<mujoco model=\"S1\"/>\n";
+  app::write_sidecar(csv, side);
+  const fs::path out = scratch("three_d_fitted.toml");
+  fs::remove(out);
+  expect_refused(identify_file(csv, out), out,
+                 csv.string() + ": recorded on the simulated subject model 3d (its sidecar's "
+                                "\"model\"); identify replays on the two-plane subject (rung 1) only");
 }
 
 TEST(IdentifyCommand, RefusesAnUnknownParameterSet) {
