@@ -60,6 +60,19 @@ double lumbar_extension_stop(double extension_rad) {
   return 2.0 * (std::exp(u) - 1.0 - u);
 }
 
+// How fast the subject leans their arms' reference toward the display's target when the CoP is
+// off it (assumed: 2 s, slower than the body's sway so that it does not chase it, and well
+// inside seed 001's 5 s between pulls).
+constexpr double kReferenceLeanS = 2.0;
+// Rung 1's posture solve keeps the centre of mass this far inside the base of support
+// (sim/world_posture.cpp).
+constexpr double kComMarginM = 0.050;
+
+// The release posture's settle: how long a copy stands before the rise ends there, and how
+// often it is redone while the stimulation ramps (as rung 1 re-solves its posture).
+constexpr double kReleaseSettleS = 2.0;
+constexpr double kResettleEveryS = 0.5;
+
 // Steps the welds get to take the load at release (50 ms at 1 kHz: the welds' time constant is
 // 2 ms).
 constexpr int kWeldSettleSteps = 50;
@@ -208,7 +221,23 @@ void MujocoSubject::begin_rise(Nanos now, Nanos duration) {
   transfer_start_ = physics_time_;
   transfer_duration_ = duration;
   phase_ = SubjectPhase::rising;
+  settle_release();
   update_truth();
+}
+
+void MujocoSubject::settle_release() {
+  // The posture this stimulation holds, found by letting a copy of the subject stand from the
+  // reference posture for kReleaseSettleS with the muscles as they are now (rung 1 solves it
+  // statically, sim/world_posture.cpp). The rise ends there and the dynamics are released
+  // from it with the arms already carrying their steady load, as a subject rises into the
+  // posture the stimulation gives and takes up the walker on the way.
+  auto copy = snapshot();
+  copy->settled_.reset();
+  copy->release_from_reference();
+  copy->advance_to(copy->now_ + from_seconds(kReleaseSettleS));
+  settled_ = copy->phase_ == SubjectPhase::standing ? std::shared_ptr<const MujocoSubject>(std::move(copy))
+                                                     : nullptr;
+  settled_at_ = physics_time_;
 }
 
 void MujocoSubject::begin_sit(Nanos now, Nanos duration) {
@@ -241,8 +270,13 @@ void MujocoSubject::step_transfer(Nanos t) {
   const double s = std::min(
       1.0, static_cast<double>(t - transfer_start_) / static_cast<double>(transfer_duration_));
   const double smooth = s * s * (3.0 - 2.0 * s);  // starts and ends at rest, as rung 1
-  const double target = phase_ == SubjectPhase::rising ? 1.0 : 0.0;
-  show(blend(transfer_from_, canonical_pose(target), smooth));
+  if (phase_ == SubjectPhase::rising && t - settled_at_ >= from_seconds(kResettleEveryS)) {
+    settle_release();  // the stimulation ramps during the rise: aim for what it holds now
+  }
+  const StaticPose end = phase_ == SubjectPhase::lowering ? canonical_pose(0.0)
+                         : settled_                       ? settled_->dynamic_pose()
+                                                          : canonical_pose(1.0);
+  show(blend(transfer_from_, end, smooth));
   if (t >= transfer_start_ + transfer_duration_) {
     if (phase_ == SubjectPhase::rising) {
       release();
@@ -256,7 +290,25 @@ void MujocoSubject::step_transfer(Nanos t) {
 }
 
 void MujocoSubject::release() {
-  // From the reference posture at rest; the arms hold it as it was when they took the load.
+  if (!settled_) {
+    release_from_reference();  // the settle fell: so will the subject, from the start
+    return;
+  }
+  // Continue from the settled copy: its body, its arms' state and reference, its plates.
+  mj_copyData(engine_.data, engine_.model, settled_->engine_.data);
+  ue_ = settled_->ue_;
+  shoulder_reference_ = settled_->shoulder_reference_;
+  target_at_release_mm_ = settled_->target_at_release_mm_;
+  foot_wrench_ = settled_->foot_wrench_;
+  cop_m_ = settled_->cop_m_;
+  walker_force_ = settled_->walker_force_;
+  settled_.reset();
+  phase_ = SubjectPhase::standing;
+  update_truth();
+}
+
+void MujocoSubject::release_from_reference() {
+  // From the reference posture at rest, the arms unloaded.
   // The welds are soft constraints that carry nothing at zero violation: let them take the
   // body's weight first, with the joints held in the reference posture (staff steadying the
   // subject), so that the first free step does not start with a drop into the welds.
@@ -357,13 +409,15 @@ void MujocoSubject::apply_forces() {
   add(Hinge::lumbar_bend_left, -kLumbarLateralK * bend_left);
   add(Hinge::lumbar_rotation_left, -kLumbarAxialK * hinge_angle(Hinge::lumbar_rotation_left));
 
-  // The arms on the walker (sim/upper_extremity.hpp) at the shoulders. Their reference is the
-  // reference posture the subject rose into (upright, qpos0), moved with the display's target
-  // as rung 1 moves its reference (a target shift scaled from the centre of mass's height to
-  // the shoulders'); the integral acts on the displayed CoP's offset from the target. Rung 1
-  // instead solves the static posture the stimulation holds with the CoP on the target; the
-  // 3-D model has no cheap static solve, so here the arms hold the upright posture and the
-  // muscles' preference shows as steady arm force.
+  // The arms on the walker (sim/upper_extremity.hpp) at the shoulders. Rung 1 solves the
+  // static posture the stimulation holds with the CoP on the display's target and makes it
+  // the arms' reference (sim/world_posture.cpp); the 3-D model has no cheap static solve, so
+  // the subject finds that posture by watching the display: the reference starts at the
+  // posture they rose into (upright, qpos0), jumps with the target as rung 1's does (a target
+  // shift scaled from the centre of mass's height to the shoulders'), and leans toward the
+  // target while the displayed CoP is off it (time constant kReferenceLeanS). The arms thus
+  // resist motion (sway, a pull) without fighting the posture the muscles and the target
+  // call for, as in rung 1.
   walker_force_ = {};
   if (options_.walker) {
     const Vec3 p = shoulders();
@@ -372,6 +426,21 @@ void MujocoSubject::apply_forces() {
     const double shift_y = mm_to_m(target_mm_.y - target_at_release_mm_.y);
     const double ratio = (segments_.shoulder_z - segments_.ankle_z) /
                          (standing_com_.z - segments_.ankle_z);
+    // As rung 1's posture solve, the lean stops short of putting the centre of mass within
+    // kComMarginM of the base of support's edge: the subject meets a target they cannot
+    // reach as closely as they safely can.
+    const double lean = dt_s_ / kReferenceLeanS;
+    const Vec2 step{lean * (mm_to_m(target_mm_.x) - cop_m_.x) * ratio,
+                    lean * (mm_to_m(target_mm_.y) - cop_m_.y) * ratio};
+    const Vec3 c = com();
+    const double margin = distance_inside_polygon(base_of_support_m_, {c.x, c.y});
+    // Where the step would take the centre of mass (it follows the shoulders by 1 / ratio).
+    const double after =
+        distance_inside_polygon(base_of_support_m_, {c.x + step.x / ratio, c.y + step.y / ratio});
+    if (margin >= kComMarginM || after > margin) {
+      shoulder_reference_.x += step.x;
+      shoulder_reference_.y += step.y;
+    }
     const Vec2 error{p.x - shoulder_reference_.x - shift_x * ratio,
                      p.y - shoulder_reference_.y - shift_y * ratio};
     const Vec2 cop_error{(cop_m_.x - mm_to_m(target_mm_.x)) * ratio,

@@ -112,6 +112,8 @@ class MujocoSubject final : public Subject {
   void check_falls(Nanos t);
   void fall(Nanos t, std::string reason);
   void release();
+  void release_from_reference();
+  void settle_release();
   void update_truth();
   Vec3 com() const;
   Vec3 shoulders() const;
@@ -156,6 +158,10 @@ class MujocoSubject final : public Subject {
   SubjectPhase phase_ = SubjectPhase::seated;
   Nanos transfer_start_ = 0, transfer_duration_ = 0;
   StaticPose transfer_from_{}, shown_{};
+  // A copy standing in the posture the present stimulation holds (settle_release()); shared,
+  // never modified, so copies of this subject may share it.
+  std::shared_ptr<const MujocoSubject> settled_;
+  Nanos settled_at_ = 0;
   Vec3 standing_com_{}, standing_shoulders_{};  // of the reference posture (qpos0)
 
   Vec2 target_mm_{};

@@ -9,3 +9,9 @@ stance_add_test(test_sim_mujoco
     test_mujoco_subject.cpp
   LIBS stance_sim_mujoco stance_sim stance_safety stance_config mujoco::mujoco
   LABELS unit)
+
+# The same `stance run` on both rungs (app::run_session): a few seconds.
+stance_add_test(test_rung_agreement
+  SOURCES test_rung_agreement.cpp
+  LIBS stance_app
+  LABELS unit)
