@@ -19,7 +19,7 @@ endif()
 
 # The simulated subject: one physics step, and 60 s of standing in 10 ms ticks.
 add_executable(bench_sim bench_sim.cpp)
-target_link_libraries(bench_sim PRIVATE stance_subjects stance_sim stance_config benchmark::benchmark stance_warnings)
+target_link_libraries(bench_sim PRIVATE stance_subjects stance_sim_mujoco stance_sim stance_config benchmark::benchmark stance_warnings)
 target_compile_definitions(bench_sim PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # stance-design tune: one evaluation of cop_S1's full set, and evaluations/s with 1 and 2 threads.

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "config/load.hpp"
+#include "config/perturbation_set.hpp"
 #include "sim/make_subject.hpp"
+#include "sim/mujoco/perturbation_runner.hpp"
 
 namespace {
 
@@ -74,6 +76,30 @@ void BM_SixtySecondsOfStanding(benchmark::State& state) {
       60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SixtySecondsOfStanding)->ArgName("model")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Issue 13 "Speed": the reconstructed seed 000 set (config/perturbations/seed000.toml, 981
+// perturbations, each with its 0.5 s recovery) on rung 2, every one from the same settled
+// snapshot of S1 standing on its erect baseline; argument: threads.
+void BM_Seed000PerturbationSet(benchmark::State& state) {
+  const config::Profile p = s1();
+  const auto stim = baseline(p);
+  sim::MujocoSubject settled(p, sim::SimOptions{});
+  stand_up(settled, stim);
+  const config::PerturbationSet set = config::load_perturbation_set_by_name(
+      std::string(STANCE_SOURCE_DIR) + "/config/perturbations/seed000.toml");
+  sim::PerturbationRunOptions o;
+  o.threads = static_cast<unsigned>(state.range(0));
+  std::size_t fell = 0;
+  for (auto _ : state) {
+    const auto outcomes = sim::run_perturbations(settled, set.perturbations, set.recovery_s, stim, o);
+    fell = 0;
+    for (const auto& x : outcomes) fell += x.fell ? 1 : 0;
+  }
+  state.counters["perturbations"] = static_cast<double>(set.perturbations.size());
+  state.counters["fell"] = static_cast<double>(fell);
+}
+BENCHMARK(BM_Seed000PerturbationSet)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)
+    ->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 

@@ -10,9 +10,10 @@ add_library(stance_sim_mujoco STATIC
   mujoco_pose.cpp
   mujoco_sensors.cpp
   mujoco_subject.cpp
+  perturbation_runner.cpp
   segment_parameters.cpp)
 
-target_link_libraries(stance_sim_mujoco PUBLIC stance_sim PRIVATE mujoco::mujoco Eigen3::Eigen stance_warnings)
+target_link_libraries(stance_sim_mujoco PUBLIC stance_sim stance_config Threads::Threads PRIVATE mujoco::mujoco Eigen3::Eigen stance_warnings)
 
 # sim::make_subject: either rung, as SimOptions::model says (sim/make_subject.hpp).
 add_library(stance_subjects STATIC ../make_subject.cpp)

@@ -138,6 +138,8 @@ MujocoSubject::MujocoSubject(const config::Profile& profile, const SimOptions& o
   hat_body_ = id_of(engine_.model, mjOBJ_BODY, "hat");
   shoulder_site_ = id_of(engine_.model, mjOBJ_SITE, "shoulders");
   foot_body_ = {id_of(engine_.model, mjOBJ_BODY, "r_foot"), id_of(engine_.model, mjOBJ_BODY, "l_foot")};
+  thigh_body_ = {id_of(engine_.model, mjOBJ_BODY, "r_thigh"), id_of(engine_.model, mjOBJ_BODY, "l_thigh")};
+  shank_body_ = {id_of(engine_.model, mjOBJ_BODY, "r_shank"), id_of(engine_.model, mjOBJ_BODY, "l_shank")};
   weld_id_ = {id_of(engine_.model, mjOBJ_EQUALITY, "r_foot_on_plate"),
               id_of(engine_.model, mjOBJ_EQUALITY, "l_foot_on_plate")};
 
@@ -419,6 +421,8 @@ void MujocoSubject::apply_forces() {
   // resist motion (sway, a pull) without fighting the posture the muscles and the target
   // call for, as in rung 1.
   walker_force_ = {};
+  config::ArmSupport support = config::ArmSupport::two_arm;
+  apply_perturbation(q, support);
   if (options_.walker) {
     const Vec3 p = shoulders();
     const Vec3 v = shoulder_velocity();
@@ -447,9 +451,15 @@ void MujocoSubject::apply_forces() {
                          (cop_m_.y - mm_to_m(target_mm_.y)) * ratio};
     const Vec2 f = ue_.step(error, {v.x, v.y}, cop_error);
     walker_force_ = {f.x, f.y, ue_.support_n()};
+    Vec3 at = p;
+    if (support == config::ArmSupport::right_arm || support == config::ArmSupport::left_arm) {
+      // One arm: the lumped two-arm model's force, halved, at that shoulder.
+      walker_force_ = {0.5 * walker_force_.x, 0.5 * walker_force_.y, 0.5 * walker_force_.z};
+      at = shoulder_point(support == config::ArmSupport::left_arm ? 1.0 : -1.0);
+    }
     const double force[3] = {walker_force_.x, walker_force_.y, walker_force_.z};
     const double torque[3] = {0.0, 0.0, 0.0};
-    const double point[3] = {p.x, p.y, p.z};
+    const double point[3] = {at.x, at.y, at.z};
     mj_applyFT(engine_.model, engine_.data, force, torque, point, hat_body_, q);
   }
   if (pull_force_.x != 0.0 || pull_force_.y != 0.0) {
@@ -460,6 +470,69 @@ void MujocoSubject::apply_forces() {
     const double force[3] = {pull_force_.x, pull_force_.y, 0.0};
     const double torque[3] = {0.0, 0.0, 0.0};
     mj_applyFT(engine_.model, engine_.data, force, torque, point, pelvis_body_, q);
+  }
+}
+
+Vec3 MujocoSubject::shoulder_point(double side_sign) const {
+  // The shoulder joint centre, half the shoulder separation to the side in the HAT's frame.
+  const double* r = engine_.data->xmat + 9 * hat_body_;
+  const Vec3 m = shoulders();
+  const double h = 0.5 * segments_.shoulder_separation * side_sign;
+  return {m.x + r[1] * h, m.y + r[4] * h, m.z + r[7] * h};
+}
+
+bool MujocoSubject::perturbation_playing() const {
+  return perturbation_ && to_seconds(physics_time_ - perturbation_start_) < perturbation_->duration_s;
+}
+
+bool MujocoSubject::start_perturbation(const config::Perturbation& p) {
+  const bool sided = p.site == config::PerturbationSite::femur ||
+                     p.site == config::PerturbationSite::shank ||
+                     p.site == config::PerturbationSite::shoulder;
+  if (sided && p.side == config::BodySide::none) {
+    throw std::invalid_argument("perturbation " + p.id + ": a " + config::to_string(p.site) +
+                                " perturbation needs a side");
+  }
+  if (phase_ != SubjectPhase::standing || perturbation_playing()) return false;
+  perturbation_ = p;
+  perturbation_start_ = physics_time_;
+  return true;
+}
+
+void MujocoSubject::apply_perturbation(double* q, config::ArmSupport& support) {
+  if (!perturbation_playing()) return;
+  const config::Perturbation& p = *perturbation_;
+  const Vec3 f = config::perturbation_force_n(
+      p, to_seconds(physics_time_ - perturbation_start_), segments_.weight_n());
+  if (p.support != config::ArmSupport::as_run) support = p.support;
+  const double force[3] = {f.x, f.y, f.z};
+  const double torque[3] = {0.0, 0.0, 0.0};
+  const bool left = p.side == config::BodySide::left;
+  const auto at_com_of = [&](int body) {
+    mj_applyFT(engine_.model, engine_.data, force, torque, engine_.data->xipos + 3 * body, body, q);
+  };
+  switch (p.site) {
+    case config::PerturbationSite::thorax: at_com_of(hat_body_); break;
+    case config::PerturbationSite::pelvis: at_com_of(pelvis_body_); break;
+    case config::PerturbationSite::femur: at_com_of(left ? thigh_body_[1] : thigh_body_[0]); break;
+    case config::PerturbationSite::shank: at_com_of(left ? shank_body_[1] : shank_body_[0]); break;
+    case config::PerturbationSite::com: {
+      // At the system's centre of mass: each segment gets its share by mass at its own centre
+      // of mass, which sums to the force at the system's with no moment about it.
+      const double total = segments_.total_mass_kg();
+      for (int b = 1; b < engine_.model->nbody; ++b) {
+        const double share = engine_.model->body_mass[b] / total;
+        const double part[3] = {f.x * share, f.y * share, f.z * share};
+        mj_applyFT(engine_.model, engine_.data, part, torque, engine_.data->xipos + 3 * b, b, q);
+      }
+      break;
+    }
+    case config::PerturbationSite::shoulder: {
+      const Vec3 s = shoulder_point(left ? 1.0 : -1.0);
+      const double point[3] = {s.x, s.y, s.z};
+      mj_applyFT(engine_.model, engine_.data, force, torque, point, hat_body_, q);
+      break;
+    }
   }
 }
 

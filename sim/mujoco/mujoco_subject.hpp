@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "config/perturbation_set.hpp"
 #include "config/profile.hpp"
 #include "sim/actuator.hpp"
 #include "sim/muscle.hpp"
@@ -82,6 +83,16 @@ class MujocoSubject final : public Subject {
   const config::Profile& profile() const override { return profile_; }
   const MuscleBank& muscles() const override { return muscles_; }
 
+  // Seed 000's perturbations (config/perturbation_set.hpp; §II.G, §II.I), starting at now():
+  // a force pulse at a segment's centre of mass (thorax = the head-arms-trunk's, pelvis,
+  // femur, shank of one side) or at the system's (spread over every segment by mass, so it
+  // turns nothing), or the one-arm task's sinusoidal load at one shoulder. While it plays,
+  // the arms support as the perturbation says (right_arm / left_arm: the arm model's force
+  // at that shoulder only, half of it: the model lumps two arms). False while another plays
+  // or while not standing. Throws std::invalid_argument for a site without its side.
+  bool start_perturbation(const config::Perturbation& perturbation);
+  bool perturbation_playing() const;
+
   // For the model's own tests and for starting perturbations from a settled state.
   const mujoco::SegmentParameters& segments() const { return segments_; }
   const mjModel_* engine_model_ptr() const { return engine_.model; }
@@ -107,6 +118,7 @@ class MujocoSubject final : public Subject {
   void step_standing(Nanos t);
   void step_transfer(Nanos t);
   void apply_forces();     // muscles, passive moments, arms, pull, noise into the engine
+  void apply_perturbation(double* qfrc, config::ArmSupport& support);
   void read_ground();      // plates from the welds' constraint forces
   bool check_engine(Nanos t);  // true (and fallen, engine_fault set) on engine trouble
   void check_falls(Nanos t);
@@ -118,6 +130,7 @@ class MujocoSubject final : public Subject {
   Vec3 com() const;
   Vec3 shoulders() const;
   Vec3 shoulder_velocity() const;
+  Vec3 shoulder_point(double side_sign) const;  // +1 left, -1 right shoulder joint centre
   double trunk_pitch() const;
   double trunk_pitch_rate() const;
 
@@ -138,7 +151,7 @@ class MujocoSubject final : public Subject {
   mujoco::SegmentParameters segments_;
   std::array<int, mujoco::kHingeCount> qpos_adr_{}, dof_adr_{};
   int hat_body_ = -1, pelvis_body_ = -1, shoulder_site_ = -1;
-  std::array<int, 2> foot_body_{}, weld_id_{};
+  std::array<int, 2> foot_body_{}, thigh_body_{}, shank_body_{}, weld_id_{};  // index Side
   double waist_above_pelvis_ = 0.0;  // where the belt pulls (upright centre-of-mass height)
 
   Nanos dt_ns_ = 0;
@@ -173,6 +186,8 @@ class MujocoSubject final : public Subject {
   Vec2 cop_m_{};
   Vec3 walker_force_{};
   Vec2 pull_force_{};
+  std::optional<config::Perturbation> perturbation_;  // playing since perturbation_start_
+  Nanos perturbation_start_ = 0;
   std::optional<std::string> engine_fault_;
   Truth truth_{};
 

@@ -5,6 +5,7 @@ stance_add_test(test_sim_mujoco
   SOURCES
     test_mujoco_conventions.cpp
     test_mujoco_muscles.cpp
+    test_mujoco_perturbations.cpp
     test_mujoco_statics.cpp
     test_mujoco_subject.cpp
   LIBS stance_sim_mujoco stance_sim stance_safety stance_config mujoco::mujoco
