@@ -51,6 +51,10 @@ std::string model_section(const Profile& p) {
   }
   out += scaled.empty() ? "Strength scales: all 1 (seed 000 Table I strengths)\n"
                         : "Strength scales (x seed 000 Table I, others 1):" + scaled + "\n";
+  const JointSensorModel& js = p.joint_sensors;
+  out += fmt::format("Joint sensors (simulated; {}): noise {:g} rad, {:g} rad/s; delay {:g} s\n",
+                     js == JointSensorModel{} ? "defaults" : "from [joint_sensors]", js.noise_rad,
+                     js.noise_rad_s, js.delay_s);
   if (p.provenance) {
     out += fmt::format("Provenance ({} entries; a record, nothing runs from it):\n",
                        p.provenance->entries.size());

@@ -282,6 +282,26 @@ void read_upper_extremity(TableReader& root, const ModelBounds& bounds, UpperExt
   }
 }
 
+// The simulated joint sensors; every key optional, absent keys keep JointSensorModel's
+// defaults.
+void read_joint_sensors(TableReader& root, JointSensorModel& js) {
+  const toml::table* t = root.table("joint_sensors", Need::optional);
+  if (t == nullptr) return;
+  TableReader r(*t, "joint_sensors", root.problems(), {"noise_rad", "noise_rad_s", "delay_s"});
+  const struct {
+    const char* key;
+    double JointSensorModel::*value;
+    double hi;
+    const char* unit;
+  } keys[] = {{"noise_rad", &JointSensorModel::noise_rad, 0.1, "rad"},
+              {"noise_rad_s", &JointSensorModel::noise_rad_s, 1.0, "rad/s"},
+              {"delay_s", &JointSensorModel::delay_s, 0.2, "s"}};
+  for (const auto& k : keys) {
+    const auto v = r.number(k.key, Need::optional);
+    if (v && r.require_range(k.key, *v, 0.0, k.hi, k.unit)) js.*k.value = *v;
+  }
+}
+
 // [provenance]: a record of where a written profile came from. Free keys, any TOML values,
 // kept as TOML text; nothing runs from it.
 void read_provenance(TableReader& root, std::optional<Provenance>& out) {
@@ -333,7 +353,7 @@ Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits
   const toml::table root_table = parse_or_throw(file, problems);
   TableReader root(root_table, "", problems,
                    {"subject", "control", "gains", "pulls", "base_of_support", "posture", "muscle",
-                    "force_plates", "limits", "upper_extremity", "provenance"});
+                    "force_plates", "limits", "upper_extremity", "joint_sensors", "provenance"});
   Profile p;
   p.source_file = file.string();
   p.limits = limits;
@@ -348,6 +368,7 @@ Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits
   read_force_plates(root, p.plates);
   read_postures(root, p.base_of_support_mm, p.postures);
   read_upper_extremity(root, bounds, p.upper_extremity);
+  read_joint_sensors(root, p.joint_sensors);
   read_provenance(root, p.provenance);
   if (const toml::array* muscles = root.array("muscle", Need::required)) {
     if (muscles->empty()) problems.add("muscle", "[]", "a profile needs at least one [[muscle]]");

@@ -39,6 +39,17 @@ struct Muscle {
 // model parameters, data so that stance-design identify can fit them to a recording. The
 // defaults are the values sim/upper_extremity.hpp documents and justifies; a profile without
 // an [upper_extremity] table simulates exactly as before. Bounds: config/model_bounds.toml.
+// The simulated joint sensors (goniometers / motion capture) of the 9 feedback DOF: white
+// noise per sample and a pure delay (issue 13). Defaults: the noise rung 1 always had
+// (0.2 deg, 1 deg/s) and no delay, so a profile without a [joint_sensors] table simulates as
+// before. Ranges: noise 0-0.1 rad and 0-1 rad/s, delay 0-0.2 s.
+struct JointSensorModel {
+  double noise_rad = 0.0035;
+  double noise_rad_s = 0.0175;
+  double delay_s = 0.0;
+  bool operator==(const JointSensorModel&) const = default;
+};
+
 struct UpperExtremityModel {
   double delay_s = 0.100;
   double kp_n_per_m = 327.0;
@@ -130,6 +141,7 @@ struct Profile {
   std::vector<Muscle> muscles;
   ForcePlatePlacement plates;
   UpperExtremityModel upper_extremity;
+  JointSensorModel joint_sensors;
   std::optional<Provenance> provenance;
   SiteLimits limits;  // the site limits, narrowed where the profile's [limits] says so
   std::string source_file;

@@ -12,6 +12,7 @@ add_library(stance_sim STATIC
   muscle_table.cpp
   noise.cpp
   sagittal.cpp
+  joint_sensor_delay.cpp
   sim_drivers.cpp
   subject.cpp
   upper_extremity.cpp

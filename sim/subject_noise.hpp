@@ -14,14 +14,12 @@ constexpr double kCoronalNoiseNm = 1.15;
 // Sensor noise (1 sigma, per sample) at sensor_noise_scale 1. Force plates (seed 001: AMTI
 // biomechanics platforms): a few newtons and fractions of a newton-metre, i.e. ~0.3 mm of CoP
 // noise per foot under a standing load. Walker handle load cells (AMTI MCW-500): 0.5 N.
-// Joint angles from goniometers / motion capture: 0.2 deg, 1 deg/s.
+// Joint angles: the profile's [joint_sensors] (config/profile.hpp JointSensorModel).
 constexpr double kPlateForceN = 0.8;
 constexpr double kPlateVerticalN = 1.5;
 constexpr double kPlateMomentNm = 0.1;
 constexpr double kPlateFreeMomentNm = 0.05;
 constexpr double kHandleN = 0.5;
-constexpr double kAngleRad = 0.0035;
-constexpr double kRateRadS = 0.0175;
 
 // Random streams derived from SimOptions::seed (derive_seed's stream numbers).
 constexpr unsigned kAnkleStream = 1, kHipStream = 2, kCoronalStream = 3, kSensorStream = 4;

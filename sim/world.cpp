@@ -51,7 +51,8 @@ World::World(const config::Profile& profile, const SimOptions& options)
       hip_noise_(derive_seed(options.seed, noise::kHipStream), kHipNoiseNm * options.postural_noise_scale),
       coronal_noise_(derive_seed(options.seed, noise::kCoronalStream),
                      kCoronalNoiseNm * options.postural_noise_scale),
-      sensor_rng_(derive_seed(options.seed, noise::kSensorStream)) {
+      sensor_rng_(derive_seed(options.seed, noise::kSensorStream)),
+      joint_delay_(profile.joint_sensors.delay_s, dt_ns_) {
   for (const Vec2& v : profile.base_of_support_mm) {
     base_of_support_m_.push_back({mm_to_m(v.x), mm_to_m(v.y)});
   }
@@ -152,6 +153,7 @@ void World::step_standing(Nanos t, double dt) {
     knee_model_.step(knees_[s], dt, d.knee_load_n[s], d.knee_muscle_nm[s]);
   }
   update_truth();
+  if (joint_delay_.active()) joint_delay_.record(true_joints());
   check_falls(t);
 }
 

@@ -33,6 +33,7 @@
 #include "sim/coronal.hpp"
 #include "sim/ground_reaction.hpp"
 #include "sim/joint_moments.hpp"
+#include "sim/joint_sensor_delay.hpp"
 #include "sim/knee.hpp"
 #include "sim/muscle.hpp"
 #include "sim/noise.hpp"
@@ -136,6 +137,7 @@ class World final : public Subject {
   Vec3 whole_body_com(const SagittalState& sag, const CoronalState& cor) const;
   Vec3 shoulder_position(const SagittalState& sag, const CoronalState& cor) const;
   void update_truth();
+  JointState true_joints() const;  // the 9 sensed DOF now, noise-free, undelayed
 
   config::Profile profile_;
   std::optional<std::string> no_engine_fault_;  // the two-plane model has no engine to fail
@@ -175,6 +177,7 @@ class World final : public Subject {
   double follow_ = 0.0;
   PosturalNoise ankle_noise_, hip_noise_, coronal_noise_;
   Rng sensor_rng_;
+  JointSensorDelay joint_delay_;
 
   GroundReaction ground_{};
   Vec3 walker_force_{};

@@ -61,29 +61,36 @@ WalkerSample World::walker() {
   return walker_sample_;
 }
 
+JointState World::true_joints() const {
+  JointState j;
+  if (phase_ == SubjectPhase::standing) {
+    j.angle = current_pose().joint_angle;
+    const HipAbduction abd = cor_model_.hip_abduction(cor_);
+    const auto at = [](Joint jt) { return static_cast<std::size_t>(jt); };
+    j.rate[at(Joint::trunk_pitch)] = -sag_.hat_rate;
+    j.rate[at(Joint::r_ankle_pf)] = j.rate[at(Joint::l_ankle_pf)] = -sag_.leg_rate;
+    j.rate[at(Joint::r_knee_fe)] = -knees_[kR].flexion_rate;
+    j.rate[at(Joint::l_knee_fe)] = -knees_[kL].flexion_rate;
+    j.rate[at(Joint::r_hip_fe)] = j.rate[at(Joint::l_hip_fe)] = -sag_.hip_flexion_rate();
+    j.rate[at(Joint::r_hip_ab)] = abd.right_rate;
+    j.rate[at(Joint::l_hip_ab)] = abd.left_rate;
+  } else {
+    j.angle = pose_.joint_angle;  // kinematic transfers are reported at rest
+  }
+  return j;
+}
+
 JointSample World::joints() {
   SampleState& s = joint_state_;
   if (!next_sample(s.taken, s.stamp, s.sequence, now_)) return joint_sample_;
-  std::array<double, kJointCount> angle{};
-  std::array<double, kJointCount> rate{};
-  if (phase_ == SubjectPhase::standing) {
-    angle = current_pose().joint_angle;
-    const HipAbduction abd = cor_model_.hip_abduction(cor_);
-    const auto at = [](Joint jt) { return static_cast<std::size_t>(jt); };
-    rate[at(Joint::trunk_pitch)] = -sag_.hat_rate;
-    rate[at(Joint::r_ankle_pf)] = rate[at(Joint::l_ankle_pf)] = -sag_.leg_rate;
-    rate[at(Joint::r_knee_fe)] = -knees_[kR].flexion_rate;
-    rate[at(Joint::l_knee_fe)] = -knees_[kL].flexion_rate;
-    rate[at(Joint::r_hip_fe)] = rate[at(Joint::l_hip_fe)] = -sag_.hip_flexion_rate();
-    rate[at(Joint::r_hip_ab)] = abd.right_rate;
-    rate[at(Joint::l_hip_ab)] = abd.left_rate;
-  } else {
-    angle = pose_.joint_angle;  // kinematic transfers are reported at rest
-  }
+  const JointState now = true_joints();
+  const JointState& j = phase_ == SubjectPhase::standing ? joint_delay_.read(now) : now;
   const double k = options_.sensor_noise_scale;
+  const double angle_sigma = k * profile_.joint_sensors.noise_rad;
+  const double rate_sigma = k * profile_.joint_sensors.noise_rad_s;
   for (std::size_t i = 0; i < kJointCount; ++i) {
-    joint_sample_.angle[i] = angle[i] + k * kAngleRad * sensor_rng_.normal();
-    joint_sample_.velocity[i] = rate[i] + k * kRateRadS * sensor_rng_.normal();
+    joint_sample_.angle[i] = j.angle[i] + angle_sigma * sensor_rng_.normal();
+    joint_sample_.velocity[i] = j.rate[i] + rate_sigma * sensor_rng_.normal();
   }
   joint_sample_.stamp = now_;
   joint_sample_.sequence = s.sequence;

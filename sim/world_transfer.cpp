@@ -101,6 +101,7 @@ void World::release() {
   cor_ = p.coronal;
   knees_ = {};
   phase_ = SubjectPhase::standing;
+  joint_delay_.clear();
   ground_ = p.ground;
   walker_force_ = p.walker_force_n;
   if (options_.walker) ue_.hold(hold, walker_errors(sag_, cor_).error);

@@ -62,29 +62,36 @@ WalkerSample MujocoSubject::walker() {
   return walker_sample_;
 }
 
+JointState MujocoSubject::true_joints() const {
+  JointState j;
+  if (phase_ == SubjectPhase::standing) {
+    j.angle = dynamic_pose().angle;
+    j.rate[j_(Joint::trunk_pitch)] = -trunk_pitch_rate();
+    j.rate[j_(Joint::r_ankle_pf)] = hinge_rate(Hinge::r_ankle_plantarflexion);
+    j.rate[j_(Joint::l_ankle_pf)] = hinge_rate(Hinge::l_ankle_plantarflexion);
+    j.rate[j_(Joint::r_knee_fe)] = -hinge_rate(Hinge::r_knee_flexion);
+    j.rate[j_(Joint::l_knee_fe)] = -hinge_rate(Hinge::l_knee_flexion);
+    j.rate[j_(Joint::r_hip_fe)] = -hinge_rate(Hinge::r_hip_flexion);
+    j.rate[j_(Joint::l_hip_fe)] = -hinge_rate(Hinge::l_hip_flexion);
+    j.rate[j_(Joint::r_hip_ab)] = hinge_rate(Hinge::r_hip_abduction);
+    j.rate[j_(Joint::l_hip_ab)] = hinge_rate(Hinge::l_hip_abduction);
+  } else {
+    j.angle = shown_.angle;  // kinematic transfers and the harness are reported at rest
+  }
+  return j;
+}
+
 JointSample MujocoSubject::joints() {
   SampleState& s = joint_state_;
   if (!next_sample(s.taken, s.stamp, s.sequence, now_)) return joint_sample_;
-  std::array<double, kJointCount> angle{};
-  std::array<double, kJointCount> rate{};
-  if (phase_ == SubjectPhase::standing) {
-    angle = dynamic_pose().angle;
-    rate[j_(Joint::trunk_pitch)] = -trunk_pitch_rate();
-    rate[j_(Joint::r_ankle_pf)] = hinge_rate(Hinge::r_ankle_plantarflexion);
-    rate[j_(Joint::l_ankle_pf)] = hinge_rate(Hinge::l_ankle_plantarflexion);
-    rate[j_(Joint::r_knee_fe)] = -hinge_rate(Hinge::r_knee_flexion);
-    rate[j_(Joint::l_knee_fe)] = -hinge_rate(Hinge::l_knee_flexion);
-    rate[j_(Joint::r_hip_fe)] = -hinge_rate(Hinge::r_hip_flexion);
-    rate[j_(Joint::l_hip_fe)] = -hinge_rate(Hinge::l_hip_flexion);
-    rate[j_(Joint::r_hip_ab)] = hinge_rate(Hinge::r_hip_abduction);
-    rate[j_(Joint::l_hip_ab)] = hinge_rate(Hinge::l_hip_abduction);
-  } else {
-    angle = shown_.angle;  // kinematic transfers and the harness are reported at rest
-  }
+  const JointState now = true_joints();
+  const JointState& j = phase_ == SubjectPhase::standing ? joint_delay_.read(now) : now;
   const double k = options_.sensor_noise_scale;
+  const double angle_sigma = k * profile_.joint_sensors.noise_rad;
+  const double rate_sigma = k * profile_.joint_sensors.noise_rad_s;
   for (std::size_t i = 0; i < kJointCount; ++i) {
-    joint_sample_.angle[i] = angle[i] + k * kAngleRad * sensor_rng_.normal();
-    joint_sample_.velocity[i] = rate[i] + k * kRateRadS * sensor_rng_.normal();
+    joint_sample_.angle[i] = j.angle[i] + angle_sigma * sensor_rng_.normal();
+    joint_sample_.velocity[i] = j.rate[i] + rate_sigma * sensor_rng_.normal();
   }
   joint_sample_.stamp = now_;
   joint_sample_.sequence = s.sequence;

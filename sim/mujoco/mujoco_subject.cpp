@@ -126,6 +126,7 @@ MujocoSubject::MujocoSubject(const config::Profile& profile, const SimOptions& o
       coronal_noise_(derive_seed(options.seed, noise::kCoronalStream),
                      noise::kCoronalNoiseNm * options.postural_noise_scale),
       sensor_rng_(derive_seed(options.seed, noise::kSensorStream)),
+      joint_delay_(profile.joint_sensors.delay_s, dt_ns_),
       mjcf_(mujoco::mjcf_for(profile, segments_, dt_s_)),
       engine_(mjcf_) {
   check_subject_profile(profile);
@@ -304,6 +305,7 @@ void MujocoSubject::release() {
   foot_wrench_ = settled_->foot_wrench_;
   cop_m_ = settled_->cop_m_;
   walker_force_ = settled_->walker_force_;
+  joint_delay_ = settled_->joint_delay_;  // the settle's recent past, as the sensors saw it
   settled_.reset();
   phase_ = SubjectPhase::standing;
   update_truth();
@@ -324,6 +326,7 @@ void MujocoSubject::release_from_reference() {
   shoulder_reference_ = shoulders();
   target_at_release_mm_ = target_mm_;
   ue_.hold({}, {});
+  joint_delay_.clear();
   phase_ = SubjectPhase::standing;
   read_ground();
   update_truth();
@@ -336,6 +339,7 @@ void MujocoSubject::step_standing(Nanos t) {
   if (check_engine(t)) return;
   read_ground();
   update_truth();
+  if (joint_delay_.active()) joint_delay_.record(true_joints());
   check_falls(t);
 }
 

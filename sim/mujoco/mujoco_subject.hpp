@@ -38,6 +38,7 @@
 #include "sim/mujoco/engine.hpp"
 #include "sim/mujoco/mjcf_model.hpp"
 #include "sim/mujoco/segment_parameters.hpp"
+#include "sim/joint_sensor_delay.hpp"
 #include "sim/noise.hpp"
 #include "sim/subject.hpp"
 #include "sim/upper_extremity.hpp"
@@ -127,6 +128,7 @@ class MujocoSubject final : public Subject {
   void release_from_reference();
   void settle_release();
   void update_truth();
+  JointState true_joints() const;  // the 9 sensed DOF now, noise-free, undelayed
   Vec3 com() const;
   Vec3 shoulders() const;
   Vec3 shoulder_velocity() const;
@@ -164,6 +166,7 @@ class MujocoSubject final : public Subject {
   PullActuator actuator_;
   PosturalNoise ankle_noise_, hip_noise_, coronal_noise_;
   Rng sensor_rng_;
+  JointSensorDelay joint_delay_;
   std::string mjcf_;
   mujoco::Engine engine_;
   std::vector<Vec2> base_of_support_m_;

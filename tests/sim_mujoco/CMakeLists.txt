@@ -3,12 +3,13 @@ find_package(mujoco REQUIRED)
 # seconds; the whole binary takes seconds in Release.
 stance_add_test(test_sim_mujoco
   SOURCES
+    test_joint_sensors.cpp
     test_mujoco_conventions.cpp
     test_mujoco_muscles.cpp
     test_mujoco_perturbations.cpp
     test_mujoco_statics.cpp
     test_mujoco_subject.cpp
-  LIBS stance_sim_mujoco stance_sim stance_safety stance_config mujoco::mujoco
+  LIBS stance_subjects stance_sim_mujoco stance_sim stance_safety stance_config mujoco::mujoco
   LABELS unit)
 
 # The same `stance run` on both rungs (app::run_session): a few seconds.
