@@ -4,7 +4,11 @@
 // reading (sim/mujoco/foot_wrench.hpp: MuJoCo 2.2.2's own weld moments are twice the truth).
 #include <gtest/gtest.h>
 
+#include <mujoco/mujoco.h>
+
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "tests/sim_mujoco/mujoco_test_support.hpp"
 
@@ -52,6 +56,65 @@ TEST_F(StillStanding, PlateCopIsWhereTheMomentBalancePutsIt) {
   // A walker force that moves the CoP by centimetres is part of this balance, so the check is
   // not trivially met by a CoP at the centre of mass.
   EXPECT_GT(std::abs(x - c.x), 0.01);
+}
+
+// The whole body's angular momentum about its centre of mass for the engine's present state.
+std::array<double, 3> angular_momentum(const MujocoSubject& s) {
+  const mjModel* m = s.engine_model_ptr();
+  mjData* d = mj_copyData(nullptr, m, s.engine_data());
+  mj_forward(m, d);
+  mj_subtreeVel(m, d);
+  const std::array<double, 3> h{d->subtree_angmom[0], d->subtree_angmom[1], d->subtree_angmom[2]};
+  mj_deleteData(d);
+  return h;
+}
+
+TEST(MujocoStatics, WithTheWalkerUnloadedTheCopIsTheCentreOfMassProjectionUpToItsDynamics) {
+  // No walker and no stimulation: the subject is released at rest in the reference posture
+  // and starts to fall. Nothing but the plates acts on it besides gravity, so the plates' CoP
+  // is the centre of mass's ground projection, shifted by what the whole body's angular
+  // momentum about its centre of mass and the horizontal ground force require (zero at
+  // rest): p_x = c_x - (dH_y/dt + c_z F_x) / F_z, p_y = c_y + (dH_x/dt - c_z F_y) / F_z.
+  // Checked over the first 300 ms of the fall, against dH/dt from the engine's own momentum.
+  const config::Profile p = subject("S1");
+  SimOptions o = quiet_options();
+  o.walker = false;
+  MujocoSubject s(p, o);
+  s.apply_stimulation(no_stimulation(p));
+  s.begin_rise(0, from_seconds(3.0));
+  s.advance_to(from_seconds(3.0));
+  ASSERT_EQ(s.truth().phase, SubjectPhase::standing);
+  const Nanos dt = s.physics_step();
+  std::vector<std::array<double, 3>> h{angular_momentum(s)};  // h[k]: state after k steps
+  struct Reading {
+    Vec2 cop;
+    Vec3 com, force;
+  };
+  std::vector<Reading> r;  // r[k]: the wrench of state k, read after step k+1
+  double largest_shift = 0.0;
+  for (int k = 0; k < 300 && !s.truth().fallen; ++k) {
+    s.advance_to(s.now() + dt);
+    const ForcePlateSample plates = s.plates();
+    const Wrench& l = plates.left.wrench;
+    const Wrench& rr = plates.right.wrench;
+    r.push_back({cop_from_plates(plates, p.plates), s.truth().com_m,
+                 {l.fx + rr.fx, l.fy + rr.fy, l.fz + rr.fz}});
+    h.push_back(angular_momentum(s));
+  }
+  ASSERT_GT(r.size(), 200u);
+  const double step_s = to_seconds(dt);
+  for (std::size_t k = 1; k + 1 < r.size(); ++k) {
+    const double dhx = (h[k + 1][0] - h[k - 1][0]) / (2.0 * step_s);
+    const double dhy = (h[k + 1][1] - h[k - 1][1]) / (2.0 * step_s);
+    const Reading& x = r[k];
+    const double px = x.com.x - (dhy + x.com.z * x.force.x) / x.force.z;
+    const double py = x.com.y + (dhx - x.com.z * x.force.y) / x.force.z;
+    EXPECT_NEAR(x.cop.x, px, 2e-3) << "step " << k;
+    EXPECT_NEAR(x.cop.y, py, 2e-3) << "step " << k;
+    largest_shift = std::max(largest_shift, std::abs(x.cop.x - x.com.x));
+  }
+  // The dynamics term is not negligible here (the check is not met by CoP = CoM alone).
+  EXPECT_GT(largest_shift, 0.005);
 }
 
 }  // namespace
