@@ -42,6 +42,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_flag("--no-walker", no_walker, "The simulated subject has no walker to hold");
   app::add_model_option(*run_cmd, run.model, " (--drivers sim only)");
+  run_cmd
+      ->add_option_function<std::string>(
+          "--arm-support",
+          [&run](const std::string& text) {
+            run.arm_support = text == "right-arm"  ? config::ArmSupport::right_arm
+                              : text == "left-arm" ? config::ArmSupport::left_arm
+                                                   : config::ArmSupport::two_arm;
+          },
+          "Which arms hold the walker: two-arm (default), right-arm or left-arm (one arm: the "
+          "3-D subject only, seed 000 §II.I)")
+      ->check(CLI::IsMember({"two-arm", "right-arm", "left-arm"}));
   run_cmd->add_flag("--paced", run.paced, "Pace the loop in real time (default: lock-step)");
   run_cmd->add_option("--rt-priority", run.rt_priority,
                       "Real-time runs (--paced, --interactive, --drivers can): the control loop "

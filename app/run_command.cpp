@@ -160,6 +160,7 @@ int run_session(const RunOptions& opt) {
   sim::SimOptions sim_options;
   sim_options.seed = opt.seed;
   sim_options.walker = opt.walker;
+  sim_options.arm_support = opt.arm_support;
   sim_options.model = opt.model.value_or(sim::SubjectModel::two_plane);
   LoopOptions loop_options;
   loop_options.stimulation = opt.stimulation;

@@ -21,6 +21,8 @@ struct RunOptions {
   // --model: which simulated subject runs (default two-plane); not given: none was asked for,
   // which is what a --drivers can session needs (its subject is not simulated here).
   std::optional<sim::SubjectModel> model;
+  // --arm-support: which arms hold the walker (rung 2 can hold it with one).
+  config::ArmSupport arm_support = config::ArmSupport::two_arm;
   bool paced = false;
   int rt_priority = 0;  // > 0: SCHED_FIFO at this priority with memory locked (app/realtime.hpp)
   bool interactive = false;

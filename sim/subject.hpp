@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "config/perturbation_set.hpp"
 #include "config/profile.hpp"
 #include "core/geometry.hpp"
 #include "core/pull.hpp"
@@ -40,6 +41,10 @@ struct SimOptions {
   double sensor_noise_scale = 1.0;    // 0 turns sensor noise off
   double postural_noise_scale = 1.0;  // 0 turns the internal postural disturbance off
   SubjectModel model = SubjectModel::two_plane;
+  // Which arms hold the walker (seed 000 §II.E, §II.I): both (the default), or the right or
+  // left one alone (rung 2 only: rung 1 lumps both arms into one sagittal and one coronal
+  // force). A perturbation that names its own support overrides this while it plays.
+  config::ArmSupport arm_support = config::ArmSupport::two_arm;
 };
 
 // The physics step for the options; throws std::invalid_argument for a physics rate outside

@@ -19,8 +19,15 @@ constexpr std::size_t kL = static_cast<std::size_t>(Side::left);
 // the upright centre-of-mass height, on the HAT just above the hips.
 double waist_above_hip(const Anthropometry& a) { return a.upright_com_z() - a.hip_z; }
 
-const Anthropometry& checked_body(const config::Profile& p, const Anthropometry& a) {
+const Anthropometry& checked_body(const config::Profile& p, const SimOptions& o,
+                                  const Anthropometry& a) {
   check_subject_profile(p);
+  if (o.arm_support == config::ArmSupport::right_arm ||
+      o.arm_support == config::ArmSupport::left_arm) {
+    throw std::invalid_argument(
+        "simulated subject: one-arm support needs the 3-D model (--model 3d): the two-plane "
+        "model lumps both arms into one force");
+  }
   return a;
 }
 
@@ -33,7 +40,7 @@ using noise::kHipNoiseNm;
 World::World(const config::Profile& profile, const SimOptions& options)
     : profile_(profile),
       options_(options),
-      body_(checked_body(profile, anthropometry_from(profile.subject.mass_kg,
+      body_(checked_body(profile, options, anthropometry_from(profile.subject.mass_kg,
                                                       profile.subject.height_m))),
       dt_ns_(physics_step_of(options)),
       dt_s_(to_seconds(dt_ns_)),

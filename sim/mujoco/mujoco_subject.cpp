@@ -425,7 +425,7 @@ void MujocoSubject::apply_forces() {
   // resist motion (sway, a pull) without fighting the posture the muscles and the target
   // call for, as in rung 1.
   walker_force_ = {};
-  config::ArmSupport support = config::ArmSupport::two_arm;
+  config::ArmSupport support = options_.arm_support;
   apply_perturbation(q, support);
   if (options_.walker) {
     const Vec3 p = shoulders();

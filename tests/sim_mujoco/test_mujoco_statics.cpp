@@ -58,17 +58,6 @@ TEST_F(StillStanding, PlateCopIsWhereTheMomentBalancePutsIt) {
   EXPECT_GT(std::abs(x - c.x), 0.01);
 }
 
-// The whole body's angular momentum about its centre of mass for the engine's present state.
-std::array<double, 3> angular_momentum(const MujocoSubject& s) {
-  const mjModel* m = s.engine_model_ptr();
-  mjData* d = mj_copyData(nullptr, m, s.engine_data());
-  mj_forward(m, d);
-  mj_subtreeVel(m, d);
-  const std::array<double, 3> h{d->subtree_angmom[0], d->subtree_angmom[1], d->subtree_angmom[2]};
-  mj_deleteData(d);
-  return h;
-}
-
 TEST(MujocoStatics, WithTheWalkerUnloadedTheCopIsTheCentreOfMassProjectionUpToItsDynamics) {
   // No walker and no stimulation: the subject is released at rest in the reference posture
   // and starts to fall. Nothing but the plates acts on it besides gravity, so the plates' CoP
