@@ -15,6 +15,7 @@ add_library(stance_sim STATIC
   joint_sensor_delay.cpp
   sim_drivers.cpp
   subject.cpp
+  subject_sensors.cpp
   upper_extremity.cpp
   world.cpp
   world_posture.cpp

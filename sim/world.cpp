@@ -89,19 +89,7 @@ void World::set_posture_target_mm(Vec2 target_mm) {
 bool World::start_pull(const PullProfile& pull) { return actuator_.start(now_, pull); }
 
 void World::apply_stimulation(const std::vector<safety::ChannelCommand>& channels) {
-  // Check everything first so that a bad command changes nothing.
-  for (const safety::ChannelCommand& c : channels) {
-    if (muscles_.index_of_channel(c.channel) == muscles_.size()) {
-      throw std::invalid_argument("simulated stimulator: channel " + std::to_string(c.channel) +
-                                  " is not in the profile");
-    }
-    if (c.pw_us < 0 || !(c.amplitude_ma >= 0.0) || !std::isfinite(c.amplitude_ma)) {
-      throw std::invalid_argument("simulated stimulator: channel " + std::to_string(c.channel) +
-                                  ": PW " + std::to_string(c.pw_us) + " us / amplitude " +
-                                  std::to_string(c.amplitude_ma) +
-                                  " mA is negative or not finite");
-    }
-  }
+  check_stimulation(muscles_, channels);  // everything first, so a bad command changes nothing
   for (const safety::ChannelCommand& c : channels) {
     muscles_.command(c.channel, c.pw_us, c.amplitude_ma, now_);
   }

@@ -39,6 +39,7 @@
 #include "sim/noise.hpp"
 #include "sim/sagittal.hpp"
 #include "sim/subject.hpp"
+#include "sim/subject_sensors.hpp"
 #include "sim/upper_extremity.hpp"
 
 namespace stance::sim {
@@ -184,12 +185,7 @@ class World final : public Subject {
   Vec2 pull_force_{};
   Truth truth_{};
 
-  struct SampleState {
-    bool taken = false;
-    Nanos stamp = 0;
-    std::uint32_t sequence = 0;
-  };
-  SampleState plate_state_, walker_state_, joint_state_;
+  SampleClock plate_state_, walker_state_, joint_state_;
   ForcePlateSample plate_sample_{};
   WalkerSample walker_sample_{};
   JointSample joint_sample_{};

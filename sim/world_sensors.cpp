@@ -1,61 +1,33 @@
 // What the simulated sensors report: the true plate wrenches, walker forces and joint angles
 // plus seeded white noise, stamped with world time.
-#include <utility>
-#include <vector>
 
 #include "core/units.hpp"
-#include "sim/subject_noise.hpp"
+#include "sim/subject_sensors.hpp"
 #include "sim/world.hpp"
 
 namespace stance::sim {
 
 namespace {
 
-using namespace noise;  // NOLINT: the shared sensor noise sizes
-
 constexpr std::size_t kR = static_cast<std::size_t>(Side::right);
 constexpr std::size_t kL = static_cast<std::size_t>(Side::left);
-
-// True when a new sample is due (first call, or the world moved on since the last one).
-bool next_sample(bool& taken, Nanos& stamp, std::uint32_t& sequence, Nanos now) {
-  if (taken && stamp == now) return false;
-  taken = true;
-  stamp = now;
-  ++sequence;
-  return true;
-}
 
 }  // namespace
 
 ForcePlateSample World::plates() {
-  SampleState& s = plate_state_;
-  if (!next_sample(s.taken, s.stamp, s.sequence, now_)) return plate_sample_;
+  SampleClock& s = plate_state_;
+  if (!s.next(now_)) return plate_sample_;
   const double k = options_.sensor_noise_scale;
-  const auto noisy = [&](const Wrench& w) {
-    return Wrench{w.fx + k * kPlateForceN * sensor_rng_.normal(),
-                  w.fy + k * kPlateForceN * sensor_rng_.normal(),
-                  w.fz + k * kPlateVerticalN * sensor_rng_.normal(),
-                  w.mx + k * kPlateMomentNm * sensor_rng_.normal(),
-                  w.my + k * kPlateMomentNm * sensor_rng_.normal(),
-                  w.mz + k * kPlateFreeMomentNm * sensor_rng_.normal()};
-  };
-  plate_sample_.left = {noisy(ground_.foot[kL].wrench), now_, s.sequence};
-  plate_sample_.right = {noisy(ground_.foot[kR].wrench), now_, s.sequence};
+  plate_sample_.left = {noisy_plate_wrench(ground_.foot[kL].wrench, k, sensor_rng_), now_, s.sequence};
+  plate_sample_.right = {noisy_plate_wrench(ground_.foot[kR].wrench, k, sensor_rng_), now_, s.sequence};
   return plate_sample_;
 }
 
 WalkerSample World::walker() {
-  SampleState& s = walker_state_;
-  if (!next_sample(s.taken, s.stamp, s.sequence, now_)) return walker_sample_;
-  const double k = options_.sensor_noise_scale;
+  SampleClock& s = walker_state_;
+  if (!s.next(now_)) return walker_sample_;
   // The arms share the load equally between the handles.
-  const Vec3 half{0.5 * walker_force_.x, 0.5 * walker_force_.y, 0.5 * walker_force_.z};
-  const auto noisy = [&](Vec3 f) {
-    return Vec3{f.x + k * kHandleN * sensor_rng_.normal(), f.y + k * kHandleN * sensor_rng_.normal(),
-                f.z + k * kHandleN * sensor_rng_.normal()};
-  };
-  walker_sample_.left = noisy(half);
-  walker_sample_.right = noisy(half);
+  noisy_walker_sample(walker_force_, options_.sensor_noise_scale, sensor_rng_, walker_sample_);
   walker_sample_.stamp = now_;
   walker_sample_.sequence = s.sequence;
   return walker_sample_;
@@ -81,8 +53,8 @@ JointState World::true_joints() const {
 }
 
 JointSample World::joints() {
-  SampleState& s = joint_state_;
-  if (!next_sample(s.taken, s.stamp, s.sequence, now_)) return joint_sample_;
+  SampleClock& s = joint_state_;
+  if (!s.next(now_)) return joint_sample_;
   const JointState now = true_joints();
   const JointState& j = phase_ == SubjectPhase::standing ? joint_delay_.read(now) : now;
   const double k = options_.sensor_noise_scale;
@@ -100,19 +72,7 @@ JointSample World::joints() {
 ActuatorStatus World::actuator() { return actuator_.status(now_); }
 
 void World::read_stimulator_status(StimulatorStatus& status) {
-  std::vector<ChannelStatus> channels = std::move(status.channels);
-  status = StimulatorStatus{};  // every other field as a fresh status has it
-  channels.clear();
-  for (const MuscleUnit& u : muscles_.units()) {
-    ChannelStatus c;
-    c.channel = u.channel;
-    c.applied_pw_us = u.applied_pw_us;
-    c.applied_amplitude_ma = u.applied_amplitude_ma;
-    c.state = ChannelState::ok;
-    channels.push_back(c);
-  }
-  status.channels = std::move(channels);
-  status.stamp = now_;
+  fill_stimulator_status(muscles_, now_, status);
 }
 
 }  // namespace stance::sim

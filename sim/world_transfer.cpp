@@ -25,10 +25,7 @@ std::size_t j(Joint joint) { return static_cast<std::size_t>(joint); }
 
 void World::begin_rise(Nanos now, Nanos duration) {
   advance_to(now);
-  if (duration <= 0) {
-    throw std::invalid_argument("begin_rise: duration must be > 0 ns, got " +
-                                std::to_string(duration));
-  }
+  check_transfer_duration("begin_rise", duration);
   if (phase_ == SubjectPhase::fallen) {
     throw std::logic_error("begin_rise: the subject has fallen; begin_sit first (back to the chair)");
   }
@@ -47,10 +44,7 @@ void World::begin_rise(Nanos now, Nanos duration) {
 
 void World::begin_sit(Nanos now, Nanos duration) {
   advance_to(now);
-  if (duration <= 0) {
-    throw std::invalid_argument("begin_sit: duration must be > 0 ns, got " +
-                                std::to_string(duration));
-  }
+  check_transfer_duration("begin_sit", duration);
   if (phase_ == SubjectPhase::seated) return;
   const BodyPose from = phase_ == SubjectPhase::standing ? current_pose() : pose_;
   transfer_ = Transfer{};

@@ -188,18 +188,7 @@ void MujocoSubject::set_posture_target_mm(Vec2 target_mm) {
 bool MujocoSubject::start_pull(const PullProfile& pull) { return actuator_.start(now_, pull); }
 
 void MujocoSubject::apply_stimulation(const std::vector<safety::ChannelCommand>& channels) {
-  for (const safety::ChannelCommand& c : channels) {
-    if (muscles_.index_of_channel(c.channel) == muscles_.size()) {
-      throw std::invalid_argument("simulated stimulator: channel " + std::to_string(c.channel) +
-                                  " is not in the profile");
-    }
-    if (c.pw_us < 0 || !(c.amplitude_ma >= 0.0) || !std::isfinite(c.amplitude_ma)) {
-      throw std::invalid_argument("simulated stimulator: channel " + std::to_string(c.channel) +
-                                  ": PW " + std::to_string(c.pw_us) + " us / amplitude " +
-                                  std::to_string(c.amplitude_ma) +
-                                  " mA is negative or not finite");
-    }
-  }
+  check_stimulation(muscles_, channels);  // everything first, so a bad command changes nothing
   for (const safety::ChannelCommand& c : channels) {
     muscles_.command(c.channel, c.pw_us, c.amplitude_ma, now_);
   }
@@ -212,10 +201,7 @@ double MujocoSubject::walker_force_n() const {
 
 void MujocoSubject::begin_rise(Nanos now, Nanos duration) {
   advance_to(now);
-  if (duration <= 0) {
-    throw std::invalid_argument("begin_rise: duration must be > 0 ns, got " +
-                                std::to_string(duration));
-  }
+  check_transfer_duration("begin_rise", duration);
   if (phase_ == SubjectPhase::fallen) {
     throw std::logic_error("begin_rise: the subject fell; seat them first (begin_sit)");
   }
@@ -245,10 +231,7 @@ void MujocoSubject::settle_release() {
 
 void MujocoSubject::begin_sit(Nanos now, Nanos duration) {
   advance_to(now);
-  if (duration <= 0) {
-    throw std::invalid_argument("begin_sit: duration must be > 0 ns, got " +
-                                std::to_string(duration));
-  }
+  check_transfer_duration("begin_sit", duration);
   if (phase_ == SubjectPhase::seated) return;
   transfer_from_ = phase_ == SubjectPhase::standing ? dynamic_pose() : shown_;
   transfer_start_ = physics_time_;

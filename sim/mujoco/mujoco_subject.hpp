@@ -41,6 +41,7 @@
 #include "sim/joint_sensor_delay.hpp"
 #include "sim/noise.hpp"
 #include "sim/subject.hpp"
+#include "sim/subject_sensors.hpp"
 #include "sim/upper_extremity.hpp"
 
 struct mjModel_;
@@ -194,12 +195,7 @@ class MujocoSubject final : public Subject {
   std::optional<std::string> engine_fault_;
   Truth truth_{};
 
-  struct SampleState {
-    bool taken = false;
-    Nanos stamp = 0;
-    std::uint32_t sequence = 0;
-  };
-  SampleState plate_state_, walker_state_, joint_state_;
+  SampleClock plate_state_, walker_state_, joint_state_;
   ForcePlateSample plate_sample_{};
   WalkerSample walker_sample_{};
   JointSample joint_sample_{};
