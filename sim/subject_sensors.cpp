@@ -28,6 +28,18 @@ void noisy_walker_sample(Vec3 total, double k, Rng& rng, WalkerSample& out) {
   out.right = noisy(half);
 }
 
+void noisy_joint_sample(const JointState& state, const config::JointSensorModel& sensors, double k,
+                        Rng& rng, Nanos now, std::uint32_t sequence, JointSample& out) {
+  const double angle_sigma = k * sensors.noise_rad;
+  const double rate_sigma = k * sensors.noise_rad_s;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    out.angle[i] = state.angle[i] + angle_sigma * rng.normal();
+    out.velocity[i] = state.rate[i] + rate_sigma * rng.normal();
+  }
+  out.stamp = now;
+  out.sequence = sequence;
+}
+
 void fill_stimulator_status(const MuscleBank& muscles, Nanos now, StimulatorStatus& status) {
   std::vector<ChannelStatus> channels = std::move(status.channels);
   status = StimulatorStatus{};  // every other field as a fresh status has it

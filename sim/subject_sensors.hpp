@@ -12,6 +12,8 @@
 #include "core/stimulation.hpp"
 #include "core/time.hpp"
 #include "safety/safe_stim_command.hpp"
+#include "config/profile.hpp"
+#include "sim/joint_sensor_delay.hpp"
 #include "sim/muscle.hpp"
 #include "sim/noise.hpp"
 
@@ -38,6 +40,10 @@ Wrench noisy_plate_wrench(const Wrench& w, double k, Rng& rng);
 // The walker's resultant shared equally between the handles, each with the load cells' noise
 // at scale k (left then right, x y z).
 void noisy_walker_sample(Vec3 total, double k, Rng& rng, WalkerSample& out);
+// The 9 sensed joints' reading: `state` plus white noise of the profile's [joint_sensors]
+// sizes at scale k (angle then rate, joint by joint), stamped `now` with `sequence`.
+void noisy_joint_sample(const JointState& state, const config::JointSensorModel& sensors, double k,
+                        Rng& rng, Nanos now, std::uint32_t sequence, JointSample& out);
 // Each muscle's applied PW and amplitude, in profile order, into `status` (reusing its
 // channel storage), stamped now.
 void fill_stimulator_status(const MuscleBank& muscles, Nanos now, StimulatorStatus& status);

@@ -58,15 +58,8 @@ JointSample MujocoSubject::joints() {
   if (!s.next(now_)) return joint_sample_;
   const JointState now = true_joints();
   const JointState& j = phase_ == SubjectPhase::standing ? joint_delay_.read(now) : now;
-  const double k = options_.sensor_noise_scale;
-  const double angle_sigma = k * profile_.joint_sensors.noise_rad;
-  const double rate_sigma = k * profile_.joint_sensors.noise_rad_s;
-  for (std::size_t i = 0; i < kJointCount; ++i) {
-    joint_sample_.angle[i] = j.angle[i] + angle_sigma * sensor_rng_.normal();
-    joint_sample_.velocity[i] = j.rate[i] + rate_sigma * sensor_rng_.normal();
-  }
-  joint_sample_.stamp = now_;
-  joint_sample_.sequence = s.sequence;
+  noisy_joint_sample(j, profile_.joint_sensors, options_.sensor_noise_scale, sensor_rng_, now_,
+                     s.sequence, joint_sample_);
   return joint_sample_;
 }
 
