@@ -90,6 +90,10 @@ bool ExpectationJudge::matches(const Expectation& x, const Observation& obs) {
     return false;
   }
   if (x.upright && obs.fallen == *x.upright) return false;
+  if (x.subject_fault &&
+      (obs.subject_fault.empty() || obs.subject_fault.find(*x.subject_fault) == std::string::npos)) {
+    return false;
+  }
   if (x.reason &&
       std::find(obs.reasons.begin(), obs.reasons.end(), *x.reason) == obs.reasons.end()) {
     return false;

@@ -32,6 +32,7 @@ struct Observation {
   std::vector<int> delivered_pw_us;  // per muscle, what the simulated muscles receive
   bool fallen = false;
   std::string fall_reason;
+  std::string subject_fault;  // the subject's engine fault message; empty while it has none
   std::string why;  // reason of the last state change, for reports
 };
 

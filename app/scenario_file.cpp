@@ -173,12 +173,21 @@ void read_event(const toml::table& tt, const std::string& path, Scenario& s, Pro
     ok = false;
   }
   if (!ok) return;
+  if (f.target.device == sim::faults::TargetDevice::subject_engine &&
+      s.model != sim::SubjectModel::three_d) {
+    t.problem("fault", "\"" + f.target.text + "\"",
+              fmt::format("corrupts the 3-D subject's physics engine; this scenario's model is {}, "
+                          "which has none: needs [scenario] model = \"3d\"",
+                          sim::to_string(s.model)));
+    return;
+  }
   e.fault = f;
   s.events.push_back(std::move(e));
 }
 
 void read_expectation(const toml::table& tt, const std::string& path, Scenario& s, Problems& p) {
-  Table t(tt, path, p, {"within_s", "state", "action", "flag", "reason", "upright", "always"});
+  Table t(tt, path, p,
+          {"within_s", "state", "action", "flag", "reason", "upright", "subject_fault", "always"});
   Expectation x;
   x.key = path;
   const bool within = t.has("within_s");
@@ -189,7 +198,7 @@ void read_expectation(const toml::table& tt, const std::string& path, Scenario& 
     return;
   }
   if (always) {
-    for (auto k : {"state", "action", "flag", "reason", "upright"}) {
+    for (auto k : {"state", "action", "flag", "reason", "upright", "subject_fault"}) {
       if (t.has(k)) t.problem(k, t.value_text(k), "only a within_s expectation takes " + std::string(k));
     }
     const auto name = t.string("always", true);
@@ -251,10 +260,22 @@ void read_expectation(const toml::table& tt, const std::string& path, Scenario& 
     }
   }
   x.upright = t.boolean("upright");
+  if (auto v = t.string("subject_fault", false)) {
+    if (v->empty()) {
+      t.problem("subject_fault", "\"\"",
+                "must be text the engine's message contains (e.g. \"MuJoCo\")");
+    } else if (s.model != sim::SubjectModel::three_d) {
+      t.problem("subject_fault", "\"" + *v + "\"",
+                "only the 3-D subject has an engine that can fault: needs [scenario] model = "
+                "\"3d\"");
+    }
+    x.subject_fault = *v;
+  }
   if (!t.has("state") && !t.has("action") && !t.has("flag") && !t.has("reason") &&
-      !t.has("upright")) {
+      !t.has("upright") && !t.has("subject_fault")) {
     t.problem("state", "(missing)",
-              "a within_s expectation needs a state, an action, a flag, a reason or upright");
+              "a within_s expectation needs a state, an action, a flag, a reason, upright or "
+              "subject_fault");
   }
   s.expectations.push_back(std::move(x));
 }
@@ -315,6 +336,10 @@ std::string Expectation::describe() const {
     out += std::string(state || action || flag || reason ? "," : "") +
            (*upright ? " subject upright" : " subject fallen");
   }
+  if (subject_fault) {
+    out += std::string(state || action || flag || reason || upright ? "," : "") +
+           " subject fault \"" + *subject_fault + "\"";
+  }
   return out;
 }
 
@@ -362,6 +387,23 @@ Scenario load_scenario(const fs::path& file) {
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t < b.t; });
   return s;
+}
+
+void check_scenario_model(const Scenario& s) {
+  if (s.model == sim::SubjectModel::three_d) return;
+  Problems p(s.file.string());
+  const std::string why = fmt::format(
+      "needs the 3-D subject (model 3d), which has a physics engine; this run's model is {}",
+      sim::to_string(s.model));
+  for (const ScenarioEvent& e : s.events) {
+    if (e.fault && e.fault->target.device == sim::faults::TargetDevice::subject_engine) {
+      p.add(e.key + ".fault", "\"" + e.fault->target.text + "\"", why);
+    }
+  }
+  for (const Expectation& x : s.expectations) {
+    if (x.subject_fault) p.add(x.key + ".subject_fault", "\"" + *x.subject_fault + "\"", why);
+  }
+  p.throw_if_any();
 }
 
 config::Profile load_scenario_profile(const Scenario& s) {

@@ -50,6 +50,9 @@ struct Expectation {
   std::optional<safety::FlagId> flag;  // raised at that tick
   std::optional<states::ReasonCode> reason;  // an event of that tick carries it (a refusal...)
   std::optional<bool> upright;  // the simulated subject is (true) or is not (false) up then
+  // The simulated subject reports an engine fault (sim::Subject::engine_fault()) whose message
+  // contains this text, e.g. "MuJoCo" (issue 13 "Bad input").
+  std::optional<std::string> subject_fault;
   // always: the invariant holds at every tick of the run.
   Invariant invariant = Invariant::pw_within_limits;
 
@@ -76,6 +79,12 @@ struct Scenario {
 
 // Parses and validates `file`; throws config::ConfigError listing every problem.
 Scenario load_scenario(const std::filesystem::path& file);
+
+// Throws config::ConfigError naming each [[at]] subject_engine fault and each [[expect]]
+// subject_fault when the scenario's model (after any --model override) is not 3d: only the 3-D
+// subject has a physics engine to corrupt or to fault. load_scenario() checks the file's own
+// model; run_scenario() checks the model it is asked to run.
+void check_scenario_model(const Scenario& scenario);
 
 // ReasonCode by its name ("refused_pre_stand_check", ...).
 std::optional<states::ReasonCode> parse_reason_code(std::string_view s);

@@ -67,6 +67,7 @@ class Observer {
     const sim::Truth& truth = session_.world().truth();
     o.fallen = truth.fallen;
     o.fall_reason = truth.fall_reason;
+    if (const auto& fault = session_.world().engine_fault()) o.subject_fault = *fault;
     return o;
   }
 
@@ -82,6 +83,7 @@ class Observer {
 
 ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profile,
                          const ScenarioRunOptions& options) {
+  check_scenario_model(scenario);
   sim::faults::FaultInjector injector(scenario.faults(), scenario.seed);
   sim::SimOptions sim_options;
   sim_options.seed = scenario.seed;
@@ -125,6 +127,13 @@ ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profil
   std::optional<Nanos> stalled_since;  // the first missed tick of the stall under way
   bool watchdog_fired = false;         // during that stall
   for (Nanos t = session.next_time(); t <= scenario.duration; t = session.next_time(), ++instant) {
+    // Engine corruption goes into the state the subject has reached (the last instant's time,
+    // at or after the fault's onset), so the engine integrates it on its way to t and the
+    // sensors read at t see the subject's fault.
+    for (const sim::faults::FaultSpec* f : injector.corrupt_subject_until(session.now())) {
+      run.notes.push_back(fmt::format("{}: written into the subject's engine state at {:.3f} s",
+                                      f->describe(), to_seconds(session.now())));
+    }
     if (injector.loop_stalled(t)) {
       if (!stalled_since) stalled_since = t;
       if (session.stall_tick()) {
@@ -174,6 +183,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profil
   run.fell = truth.fallen;
   run.fell_at = truth.fell_at;
   run.fall_reason = truth.fall_reason;
+  if (const auto& fault = session.world().engine_fault()) run.engine_fault = *fault;
   return run;
 }
 
@@ -245,6 +255,7 @@ std::string format_report(const Scenario& s, const ScenarioRun& run, bool events
   out += run.fell ? fmt::format("  subject FELL at {:.3f} s: {}\n", to_seconds(run.fell_at),
                                 run.fall_reason)
                   : std::string("  subject stayed up\n");
+  if (!run.engine_fault.empty()) out += fmt::format("  subject engine fault: {}\n", run.engine_fault);
   out += failed == 0 ? fmt::format("  result: PASS ({} expectations)\n", run.results.size())
                      : fmt::format("  result: FAIL ({} of {} expectations failed)\n", failed,
                                    run.results.size());

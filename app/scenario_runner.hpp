@@ -27,11 +27,14 @@ struct ScenarioRun {
   bool fell = false;
   Nanos fell_at = 0;
   std::string fall_reason;
+  std::string engine_fault;  // the subject's engine fault message, empty if it had none
   std::vector<states::Event> events;  // every supervisor event of the run, in order
   std::vector<std::string> notes;     // what the runner itself did (watchdog, late commands)
   bool passed() const;
 };
 
+// Throws config::ConfigError (nothing run) when the scenario asks what its model cannot do
+// (check_scenario_model).
 ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profile,
                          const ScenarioRunOptions& options = {});
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "sim/fault_injection/faulty_sensors.hpp"
+#include "sim/fault_injection/subject_engine_fault.hpp"
 #include "sim/noise.hpp"
 #include "sim/sim_drivers.hpp"
 
@@ -56,6 +57,7 @@ FaultInjector::FaultInjector(std::vector<FaultSpec> faults, std::uint64_t seed)
     }
     scheduled_.push_back({specs_[i], derive_seed(seed, kFaultStreamBase + i)});
   }
+  corrupted_.assign(specs_.size(), false);
 }
 
 void FaultInjector::install(drivers::DriverSet& set, Subject& world) {
@@ -71,6 +73,9 @@ void FaultInjector::install(drivers::DriverSet& set, Subject& world) {
     if (!problem.empty()) {
       throw std::invalid_argument(fmt::format("fault '{}': {}", s.target.text, problem));
     }
+    if (const std::string engine = check_engine_target(s, world); !engine.empty()) {
+      throw std::invalid_argument(fmt::format("fault {}: {}", s.describe(), engine));
+    }
   }
   auto stimulator = std::make_unique<FaultyStimulator>(std::move(set.stimulator), world, scheduled_);
   stimulator_ = stimulator.get();
@@ -80,7 +85,21 @@ void FaultInjector::install(drivers::DriverSet& set, Subject& world) {
   set.walker = std::make_unique<FaultyWalkerHandles>(std::move(set.walker), world, scheduled_);
   set.joints = std::make_unique<FaultyJointSensors>(std::move(set.joints), world, scheduled_);
   set.actuator = std::make_unique<FaultyActuator>(std::move(set.actuator), world, scheduled_);
+  subject_ = &world;
   installed_ = true;
+}
+
+std::vector<const FaultSpec*> FaultInjector::corrupt_subject_until(Nanos t) {
+  if (!installed_) throw std::logic_error("fault injection: corrupt_subject_until() before install()");
+  std::vector<const FaultSpec*> written;
+  for (std::size_t i = 0; i < specs_.size(); ++i) {
+    const FaultSpec& s = specs_[i];
+    if (s.target.device != TargetDevice::subject_engine || corrupted_[i] || s.onset > t) continue;
+    corrupt_engine_state(s, *subject_);
+    corrupted_[i] = true;
+    written.push_back(&s);
+  }
+  return written;
 }
 
 bool FaultInjector::any_active(TargetDevice d, Mode m, Nanos t) const {

@@ -40,8 +40,16 @@ class FaultInjector {
   // Replaces each driver of `set` by a decorator owning it. Every driver must be the
   // simulated one made for `world` (sim::make_sim_drivers) and not yet configured; otherwise
   // InjectionRefused (not simulated) or std::logic_error (already configured), and `set` is
-  // unchanged. Throws std::invalid_argument for a channel the profile does not have. Call once.
+  // unchanged. Throws std::invalid_argument for a channel the profile does not have, or a
+  // subject_engine fault when `world` is not the 3-D subject. Call once. The injector keeps a
+  // reference to `world` for corrupt_subject_until().
   void install(drivers::DriverSet& set, Subject& world);
+
+  // Writes every subject_engine fault whose onset is at or before t, and that was not written
+  // yet, into the subject's engine state (subject_engine_fault.hpp); returns those faults.
+  // Call before the subject is advanced to t, so the engine integrates the corrupted state
+  // on its way there. Throws std::logic_error before install().
+  std::vector<const FaultSpec*> corrupt_subject_until(Nanos t);
 
   // The control loop misses its ticks while a control_loop stall is active.
   bool loop_stalled(Nanos t) const;
@@ -61,6 +69,8 @@ class FaultInjector {
   std::vector<ScheduledFault> scheduled_;
   bool installed_ = false;
   const FaultyStimulator* stimulator_ = nullptr;
+  Subject* subject_ = nullptr;
+  std::vector<bool> corrupted_;  // per spec: its subject_engine fault has been written
 };
 
 }  // namespace stance::sim::faults

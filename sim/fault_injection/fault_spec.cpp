@@ -24,6 +24,7 @@ constexpr DeviceName kDevices[] = {
     {TargetDevice::actuator, "actuator"},
     {TargetDevice::control_loop, "control_loop"},
     {TargetDevice::estop_input, "estop_input"},
+    {TargetDevice::subject_engine, "subject_engine"},
 };
 
 struct ModeName {
@@ -79,6 +80,7 @@ std::vector<Mode> modes_of(TargetDevice d) {
     case TargetDevice::actuator: return {Mode::fault, Mode::stuck_pulling};
     case TargetDevice::control_loop: return {Mode::stall};
     case TargetDevice::estop_input: return {Mode::press};
+    case TargetDevice::subject_engine: return {Mode::nan};
   }
   return {};
 }
@@ -245,6 +247,7 @@ std::vector<SpecProblem> check_spec(const FaultSpec& s) {
     add("fault", "link_lost is the whole stimulator's: name 'stimulator' without a channel");
   }
   if (s.onset < 0) add("t_s", "must be >= 0");
+  const bool engine = d == TargetDevice::subject_engine;
 
   // magnitude: required, optional or not allowed, and its range.
   enum class Need { none, optional, required };
@@ -288,8 +291,10 @@ std::vector<SpecProblem> check_spec(const FaultSpec& s) {
   // rate
   Need rate = Need::none;
   if (s.mode == Mode::drop) rate = Need::required;
-  if (s.mode == Mode::nan || s.mode == Mode::out_of_range) rate = Need::optional;
-  if (s.rate && rate == Need::none) {
+  if ((s.mode == Mode::nan && !engine) || s.mode == Mode::out_of_range) rate = Need::optional;
+  if (s.rate && engine) {
+    add("rate", "subject_engine's state is corrupted once, at t_s: it takes no rate");
+  } else if (s.rate && rate == Need::none) {
     add("rate", fmt::format("'{}' takes no rate", to_string(s.mode)));
   } else if (!s.rate && rate == Need::required) {
     add("rate", "drop needs a rate: the fraction of samples lost, in (0, 1]");
@@ -297,7 +302,12 @@ std::vector<SpecProblem> check_spec(const FaultSpec& s) {
     add("rate", "must be in (0, 1]");
   }
 
-  if (s.duration && !(*s.duration > 0)) add("duration_s", "must be > 0");
+  if (s.duration && engine) {
+    add("duration_s", "subject_engine's state is corrupted once, at t_s, and the subject's "
+                      "engine fault latches: it takes no duration_s");
+  } else if (s.duration && !(*s.duration > 0)) {
+    add("duration_s", "must be > 0");
+  }
   if (s.mode == Mode::stall && !s.duration) {
     add("duration_s", "stall needs duration_s: how long the control loop misses its ticks");
   }

@@ -9,6 +9,7 @@
 //   joint_sensors[.<joint>]     joint: trunk_pitch r_ankle_pf l_ankle_pf r_knee_fe l_knee_fe
 //                                       r_hip_fe l_hip_fe r_hip_ab l_hip_ab
 //   stimulator   stimulator.channel.<n>   actuator   control_loop   estop_input
+//   subject_engine   (the 3-D subject's physics engine, issue 13 "Bad input")
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -32,6 +33,8 @@ enum class TargetDevice : std::uint8_t {
   actuator,
   control_loop,
   estop_input,
+  // The simulated subject's physics engine (rung 2 only, sim/mujoco/): its state corrupted.
+  subject_engine,
 };
 std::string_view to_string(TargetDevice d);  // "force_plate.left", ...
 
@@ -42,7 +45,8 @@ enum class Mode : std::uint8_t {
   noise,         // + white Gaussian noise, sigma = magnitude
   drift,         // + magnitude per second since the onset
   offset,        // + magnitude
-  nan,           // value NaN (in a fraction `rate` of samples, default all)
+  nan,           // value NaN (in a fraction `rate` of samples, default all); subject_engine:
+                 // NaN written once into the engine's velocities at the onset
   out_of_range,  // value = magnitude (default far outside any physical range)
   delay,         // every sample arrives `magnitude` seconds late (stamped when taken)
   drop,          // a fraction `rate` of samples is lost
