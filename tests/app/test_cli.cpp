@@ -1,7 +1,6 @@
 // The stance executable as an operator runs it.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,24 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_command.hpp"
+
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using Result = stance::test::CommandResult;
 
 Result run(const std::string& args) {
-  const std::string cmd = std::string(STANCE_EXE) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return stance::test::run_command(std::string(STANCE_EXE) + " " + args);
 }
 
 std::string slurp(const std::filesystem::path& f) {

@@ -2,8 +2,6 @@
 // Recording (the input of `stance-design identify`, issue 12 §1-2).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +18,7 @@
 #include "app/recording_file.hpp"
 #include "config/identity_hash.hpp"
 #include "config/load.hpp"
+#include "tests/support/run_command.hpp"
 
 namespace stance::app {
 namespace {
@@ -48,17 +47,7 @@ void spit(const fs::path& f, const std::string& text) {
   std::ofstream(f, std::ios::binary) << text;
 }
 
-// Output of a shell command, and its exit code.
-std::pair<int, std::string> shell(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (p == nullptr) return {-1, ""};
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using stance::test::run_command;
 
 RecordingSidecar example_sidecar(const config::Profile& p) {
   RecordingSidecar s;
@@ -141,7 +130,7 @@ TEST(RecordingFile, RunRecordWritesTheSidecarWithSeedSubjectAndIdentity) {
   const fs::path csv = dir / "X.csv";
   const std::string args =
       "run --duration 8 --record " + csv.string() + " --no-telemetry --seed 5 --quiet";
-  const auto [code, output] = shell(std::string(STANCE_EXE) + " " + args);
+  const auto [code, output] = run_command(std::string(STANCE_EXE) + " " + args);
   ASSERT_EQ(code, 0) << output;
 
   // The JSON as any tool reads it, not only through read_sidecar.
@@ -174,7 +163,7 @@ TEST(RecordingFile, RunRecordWritesTheSidecarWithSeedSubjectAndIdentity) {
   EXPECT_EQ(r.numbers("walker_x_n").size(), 801u);
 
   // The file's SHA-256, as coreutils computes it.
-  const auto [sum_code, sum] = shell("sha256sum " + csv.string());
+  const auto [sum_code, sum] = run_command("sha256sum " + csv.string());
   ASSERT_EQ(sum_code, 0) << sum;
   EXPECT_EQ(r.sha256(), sum.substr(0, 64));
 }
@@ -184,7 +173,7 @@ TEST(RecordingFile, ScenarioRecordWritesTheSidecarWithTheScenariosSeed) {
   const fs::path csv = dir / "S.csv";
   const std::string args = "scenario --quiet --record " + csv.string() + " " +
                            STANCE_SOURCE_DIR "/config/scenarios/actuator_fault.toml";
-  const auto [code, output] = shell(std::string(STANCE_EXE) + " " + args);
+  const auto [code, output] = run_command(std::string(STANCE_EXE) + " " + args);
   ASSERT_EQ(code, 0) << output;
   const Recording r = Recording::load(csv);
   EXPECT_EQ(r.sidecar().seed, std::optional<std::uint64_t>(14));  // actuator_fault.toml: seed = 14
@@ -199,7 +188,7 @@ TEST(RecordingFile, RunRefusesToRecordWithoutItsSidecar) {
   const fs::path dir = fresh_dir();
   const fs::path csv = dir / "X.csv";
   fs::create_directories(dir / "X.csv.json.tmp");  // where the sidecar's temporary file goes
-  const auto [code, output] = shell(std::string(STANCE_EXE) + " run --duration 2 --record " +
+  const auto [code, output] = run_command(std::string(STANCE_EXE) + " run --duration 2 --record " +
                                     csv.string() + " --no-telemetry --quiet");
   EXPECT_EQ(code, 1) << output;
   EXPECT_NE(output.find("cannot write recording sidecar '" + csv.string() + ".json'"),

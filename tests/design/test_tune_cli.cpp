@@ -15,6 +15,7 @@
 
 #include "config/load.hpp"
 #include "config/model_bounds.hpp"
+#include "tests/support/run_command.hpp"
 #include "tune_test_files.hpp"
 
 namespace stance::design {
@@ -25,22 +26,10 @@ using test::small_problem;
 using test::temp_path;
 using test::write_text;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
+using Result = ::stance::test::CommandResult;
 
 Result run(const std::string& args) {
-  const std::string cmd = std::string(STANCE_DESIGN_EXE) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return ::stance::test::run_command(std::string(STANCE_DESIGN_EXE) + " " + args);
 }
 
 std::string tune_args(const std::filesystem::path& problem, const std::filesystem::path& out,

@@ -1,7 +1,6 @@
 // `stance-design calibrate-baseline` as a user runs it: a written profile that loads with the
 // scale and its provenance, and refusals that write nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,21 +9,13 @@
 #include <sstream>
 
 #include "config/load.hpp"
+#include "tests/support/run_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::pair<int, std::string> shell(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (p == nullptr) return {-1, ""};
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using stance::test::run_command;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("stance-calibrate-" + name);
@@ -54,7 +45,7 @@ TEST(CalibrateCommand, WritesTheCalibratedProfileWithItsProvenance) {
   const fs::path subject = uncalibrated_s2(dir);
   const fs::path out = dir / "S2_calibrated.toml";
   const auto [code, text] =
-      shell(std::string(STANCE_DESIGN_EXE) + " calibrate-baseline --quiet --subject " +
+      run_command(std::string(STANCE_DESIGN_EXE) + " calibrate-baseline --quiet --subject " +
             subject.string() + " --postures forward --groups ta,gs --step 0.1 --seeds 101 --out " +
             out.string());
   ASSERT_EQ(code, 0) << text;
@@ -96,7 +87,7 @@ TEST(CalibrateCommand, BadInputIsRefusedWithExitTwoAndNothingWritten) {
       {(dir / "missing.toml").string(), "missing.toml"},
   };
   for (const Case& c : cases) {
-    const auto [code, text] = shell(base + c.args + " --out " + out.string());
+    const auto [code, text] = run_command(base + c.args + " --out " + out.string());
     EXPECT_EQ(code, 2) << c.args << "\n" << text;
     EXPECT_NE(text.find(c.says), std::string::npos) << c.args << "\n" << text;
     EXPECT_FALSE(fs::exists(out)) << c.args;
