@@ -10,6 +10,15 @@ stance_add_test(test_scenario_file
   LIBS stance_app
   LABELS unit)
 
+# Issue 13 "Bad input": the 3-D subject's engine fault end to end, through `stance scenario
+# --record` in a process of its own (a crash would show as one); about a second.
+stance_add_test(test_subject_engine_fault
+  SOURCES test_subject_engine_fault.cpp
+  LIBS stance_app
+  LABELS integration)
+add_dependencies(test_subject_engine_fault stance)
+target_compile_definitions(test_subject_engine_fault PRIVATE STANCE_EXE="$<TARGET_FILE:stance>")
+
 # Every shipped scenario file is one ctest (label `scenario`): `stance scenario FILE` must exit 0.
 file(GLOB stance_scenario_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/config/scenarios/*.toml")
 foreach(file IN LISTS stance_scenario_files)

@@ -82,6 +82,26 @@ Reads read_all(Rig& rig, Reads& keep) {
   return r;
 }
 
+// Rung 1 has no engine: a subject_engine fault is refused at install, naming the subject, and
+// the driver set is left as it was.
+TEST(FaultInjector, SubjectEngineFaultIsRefusedForTheTwoPlaneSubject) {
+  World world(s1(), SimOptions{});
+  FaultInjector injector({fault("subject_engine", Mode::nan, 1.0)}, 1);
+  drivers::DriverSet set = make_sim_drivers(world);
+  const drivers::ForcePlates* plates = set.force_plates.get();
+  try {
+    injector.install(set, world);
+    ADD_FAILURE() << "install accepted a subject_engine fault on the two-plane subject";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("subject_engine"), std::string::npos) << what;
+    EXPECT_NE(what.find("two-plane"), std::string::npos) << what;
+    EXPECT_NE(what.find("3d"), std::string::npos) << what;
+  }
+  EXPECT_EQ(set.force_plates.get(), plates);
+  EXPECT_THROW(injector.corrupt_subject_until(from_seconds(2.0)), std::logic_error);
+}
+
 TEST(FaultInjector, WithoutFaultsTheDecoratorsChangeNothing) {
   Rig rig({});
   Reads r{};

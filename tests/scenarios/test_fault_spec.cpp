@@ -159,6 +159,29 @@ TEST(FaultRules, ParametersAreRequiredAllowedOrRefusedByMode) {
   EXPECT_TRUE(names(check_spec(s), "duration_s"));
 }
 
+// subject_engine (issue 13): the 3-D subject's engine state is corrupted once, so it takes
+// nan only, and no rate, duration or magnitude.
+TEST(FaultSpec, SubjectEngineTakesNanOnceAndNothingElse) {
+  const ParsedTarget t = parse_target("subject_engine");
+  ASSERT_TRUE(t.target) << t.error;
+  EXPECT_EQ(t.target->device, TargetDevice::subject_engine);
+  EXPECT_FALSE(is_sensor(TargetDevice::subject_engine));
+  EXPECT_FALSE(parse_target("subject_engine.qvel").target);
+  EXPECT_EQ(allowed_modes(TargetDevice::subject_engine), "nan");
+
+  EXPECT_TRUE(check_spec(spec("subject_engine", Mode::nan)).empty());
+  EXPECT_TRUE(names(check_spec(spec("subject_engine", Mode::off)), "mode"));
+  FaultSpec s = spec("subject_engine", Mode::nan);
+  s.rate = 0.5;
+  EXPECT_TRUE(names(check_spec(s), "rate"));
+  s = spec("subject_engine", Mode::nan);
+  s.duration = from_seconds(1.0);
+  EXPECT_TRUE(names(check_spec(s), "duration_s"));
+  s = spec("subject_engine", Mode::nan);
+  s.magnitude = 1.0;
+  EXPECT_TRUE(names(check_spec(s), "magnitude"));
+}
+
 TEST(FaultSpec, ActiveFromOnsetForItsDurationOrToTheEnd) {
   FaultSpec s = spec("walker", Mode::off);
   EXPECT_FALSE(s.active_at(from_seconds(0.99)));
