@@ -11,8 +11,11 @@ add_library(stance_can_devices STATIC
   sim_stimulator_node.cpp
   stim_keepalive.cpp)
 target_link_libraries(stance_can_devices PUBLIC stance_socketcan stance_sim stance_states
-                      stance_config stance_core stance_warnings)
+                      stance_config stance_core stance_warnings
+                      PRIVATE stance_subjects)
 
 # stance-devsim: the simulated devices on a real SocketCAN interface, paced in real time.
+# --model is app/model_option.hpp's (header-only: CLI11 and sim/subject.hpp, no stance_app).
 add_executable(stance-devsim devsim_main.cpp)
-target_link_libraries(stance-devsim PRIVATE stance_can_devices CLI11::CLI11 stance_warnings)
+target_link_libraries(stance-devsim PRIVATE stance_can_devices stance_subjects CLI11::CLI11
+                      stance_warnings)

@@ -1,8 +1,10 @@
 // stance-devsim: every device of stance's CAN bus, simulated and backed by the simulated
 // subject, on a real SocketCAN interface, paced in real time: run it on vcan0 and then
 // `stance run --drivers can --can-if vcan0` talks to it exactly as to the hardware.
+// `--model two-plane|3d` selects the simulated subject (issue 13 "Selection"), as on `stance
+// run`; the devices, the bus and the controller cannot tell which rung runs.
 // Exit 0 after --duration, SIGINT/SIGTERM, or --exit-when-idle seconds without SYNC once
-// SYNCs came; 2 on a setup error (message on stderr).
+// SYNCs came; 2 on a setup error or a usage error (message on stderr).
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -10,10 +12,12 @@
 #include <cstdio>
 #include <fstream>
 
+#include "app/model_option.hpp"
 #include "config/load.hpp"
 #include "drivers/socketcan/socketcan_bus.hpp"
 #include "sim/can_devices/device_simulators.hpp"
 #include "sim/can_devices/fault_schedule.hpp"
+#include "sim/make_subject.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -38,6 +42,8 @@ int main(int argc, char** argv) {
   cli.add_option("--exit-when-idle", idle_s, "Stop this many seconds after the last SYNC")
       ->check(CLI::NonNegativeNumber);
   cli.add_flag("--no-walker", no_walker, "The subject has no walker to hold");
+  std::optional<sim::SubjectModel> model;
+  app::add_model_option(cli, model);
   double physics_rate_hz = 1000.0;
   cli.add_option("--physics-rate", physics_rate_hz,
                  "Integration rate of the simulated subject, Hz (lower it on a slow CPU)")
@@ -65,6 +71,15 @@ int main(int argc, char** argv) {
     std::vector<sim::can_devices::TimedFault> faults;
     for (const std::string& s : fault_specs) faults.push_back(sim::can_devices::parse_fault(s));
     sim::can_devices::FaultSchedule schedule(std::move(faults));
+    // The subject before the bus: a profile the chosen rung cannot build is refused (exit 2,
+    // naming the key) without touching the interface.
+    sim::SimOptions sim_options;
+    sim_options.seed = seed;
+    sim_options.walker = !no_walker;
+    sim_options.physics_rate_hz = physics_rate_hz;
+    sim_options.model = model.value_or(sim::SubjectModel::two_plane);
+    const std::unique_ptr<sim::Subject> subject_sim = sim::make_subject(profile, sim_options);
+    sim::Subject& world = *subject_sim;
 
     can::SocketCanOptions bus_options;
     bus_options.clock_origin = can::monotonic_now();
@@ -75,19 +90,14 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "stance-devsim: %s\n", error.c_str());
       return 2;
     }
-    sim::SimOptions sim_options;
-    sim_options.seed = seed;
-    sim_options.walker = !no_walker;
-    sim_options.physics_rate_hz = physics_rate_hz;
-    sim::World world(profile, sim_options);
     sim::can_devices::DeviceSimulators devices(*bus, world, layout);
     devices.endpoint().errors().set_sink([](const std::string& m) { std::fprintf(stderr, "devsim: rejected %s\n", m.c_str()); });
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     devices.power_on();
-    std::fprintf(stderr, "stance-devsim: %s on %s, seed %llu, %d stimulator channels\n",
-                 profile.subject.name.c_str(), iface.c_str(), static_cast<unsigned long long>(seed),
-                 layout.stim_channels);
+    std::fprintf(stderr, "stance-devsim: %s (model %s) on %s, seed %llu, %d stimulator channels\n",
+                 profile.subject.name.c_str(), std::string(sim::to_string(sim_options.model)).c_str(),
+                 iface.c_str(), static_cast<unsigned long long>(seed), layout.stim_channels);
 
     std::uint64_t syncs_seen = 0;
     Nanos last_sync = 0, next_status = from_seconds(5.0);

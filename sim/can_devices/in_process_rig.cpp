@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "drivers/socketcan/socketcan_bus.hpp"
+#include "sim/make_subject.hpp"
 
 namespace stance::sim::can_devices {
 
@@ -21,7 +22,7 @@ InProcessRig::InProcessRig(const config::Profile& profile, const SimOptions& sim
       controller_bus_(network_.open("controller")),
       device_bus_(network_.open("devices")),
       layout_(layout),
-      world_(std::make_unique<World>(profile, sim_options)),
+      world_(make_subject(profile, sim_options)),
       devices_(std::make_unique<DeviceSimulators>(*device_bus_, *world_, layout, lab_shape)) {
   devices_->power_on();
   network_.set_idle_hook([this](Nanos timeout) {

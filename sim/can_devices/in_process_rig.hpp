@@ -10,7 +10,7 @@
 #include "drivers/socketcan/in_process_bus.hpp"
 #include "drivers/socketcan/network_layout.hpp"
 #include "sim/can_devices/device_simulators.hpp"
-#include "sim/world.hpp"
+#include "sim/subject.hpp"
 
 namespace stance::sim::can_devices {
 
@@ -21,6 +21,8 @@ enum class RigClock : std::uint8_t { manual, monotonic };
 
 class InProcessRig {
  public:
+  // The subject is the one sim_options.model names (sim::make_subject); throws
+  // std::invalid_argument naming what that rung cannot build from the profile or options.
   InProcessRig(const config::Profile& profile, const SimOptions& sim_options,
                const can::NetworkLayout& layout, const PullShape& lab_shape = {},
                RigClock clock = RigClock::manual);
@@ -37,7 +39,7 @@ class InProcessRig {
   can::InProcessNetwork& network() { return network_; }
   can::InProcessBus& controller_bus() { return *controller_bus_; }
   can::InProcessBus& device_bus() { return *device_bus_; }
-  World& world() { return *world_; }
+  Subject& world() { return *world_; }
   DeviceSimulators& devices() { return *devices_; }
   const can::NetworkLayout& layout() const { return layout_; }
 
@@ -49,7 +51,7 @@ class InProcessRig {
   std::unique_ptr<can::InProcessBus> controller_bus_;
   std::unique_ptr<can::InProcessBus> device_bus_;
   can::NetworkLayout layout_;
-  std::unique_ptr<World> world_;
+  std::unique_ptr<Subject> world_;
   std::unique_ptr<DeviceSimulators> devices_;
 };
 

@@ -13,7 +13,7 @@ SimSensorNode::SimSensorNode(can::CanEndpoint& endpoint, const can::NetworkLayou
 
 void SimSensorNode::on_sync(Nanos now) {
   (void)now;
-  if (!operational() || !sampling_) return;
+  if (!operational() || !sampling_ || world_.engine_fault()) return;
   // Same order as the control loop reads the simulated drivers: plates, walker, then joints.
   const ForcePlateSample plates = world_.plates();
   const WalkerSample walker = world_.walker();

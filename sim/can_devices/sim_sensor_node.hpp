@@ -1,6 +1,9 @@
 #pragma once
 // A simulated sensor node (sensor_protocol.hpp): at every SYNC, in operational, one sample of
 // the subject's force plates, walker handles and joints as the 12 multiplexed TPDO1 frames.
+// A subject whose physics engine failed (Subject::engine_fault(), rung 2) has no readings to
+// trust: the node then sends no samples, as an amplifier that lost its transducers, and the
+// controller sees its sensors go stale, as the in-process simulated drivers make it see.
 #include "drivers/socketcan/network_layout.hpp"
 #include "sim/can_devices/sim_node.hpp"
 #include "sim/world.hpp"

@@ -21,6 +21,13 @@ if(TARGET stance_can_devices)
     LABELS vcan)
 endif()
 
+# stance-devsim's command line (no bus needed: refusals happen before one is opened).
+if(TARGET stance-devsim)
+  stance_add_test(test_devsim_cli SOURCES test_devsim_cli.cpp LABELS integration)
+  add_dependencies(test_devsim_cli stance-devsim)
+  target_compile_definitions(test_devsim_cli PRIVATE STANCE_DEVSIM_EXE="$<TARGET_FILE:stance-devsim>")
+endif()
+
 # A whole session over the in-process CAN bus against the in-process simulated drivers.
 if(TARGET stance_can_devices AND TARGET stance_app)
   stance_add_test(test_can_session

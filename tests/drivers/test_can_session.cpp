@@ -19,6 +19,7 @@
 #include "drivers/socketcan/protocol_decoder.hpp"
 #include "sim/can_devices/fault_schedule.hpp"
 #include "sim/can_devices/in_process_rig.hpp"
+#include "sim/fault_injection/subject_engine_fault.hpp"
 
 namespace stance::app {
 namespace {
@@ -178,6 +179,60 @@ TEST(CanSession, BusOffWhileStandingTheStimulatorIsTakenOverAndTheSubjectStaysUp
   EXPECT_FALSE(stim_off);
   EXPECT_FALSE(rig.world().truth().fallen) << rig.world().truth().fall_reason;
   EXPECT_EQ(rig.world().truth().phase, sim::SubjectPhase::seated) << "back in the chair";
+}
+
+// Rung 2 behind the same CAN devices (issue 13 "Selection"): the rig builds the subject
+// SimOptions::model names, and S1 stands on the 3-D subject over CAN as in-process. Then the
+// subject's engine is corrupted: the sensor node stops sampling (a subject with no readings to
+// trust), and the controller's fault policy holds the baseline for the stale sensors, as it
+// does with the in-process simulated drivers (tests/scenarios/test_subject_engine_fault.cpp).
+TEST(CanSession, TheThreeDSubjectStandsOverCanAndItsEngineFaultSilencesTheSensors) {
+  sim::SimOptions sim_options;
+  sim_options.seed = 3;
+  sim_options.model = sim::SubjectModel::three_d;
+  sim::can_devices::InProcessRig rig(s1(), sim_options, can::layout_for(s1()));
+  ASSERT_EQ(rig.world().model(), sim::SubjectModel::three_d);
+  CanSessionOptions options;
+  options.lockstep = [&rig](Nanos t) { rig.run_until(t); };
+  CanSession session(s1(), rig.controller_bus(), LoopOptions{}, options);
+  const std::vector<TimedCommand> script = parse_command_script("1 stand\n", "test");
+  std::deque<TimedCommand> pending(script.begin(), script.end());
+  const Nanos corrupt_at = from_seconds(6.0);
+  bool corrupted = false;
+  std::uint64_t samples_at_corruption = 0;
+  std::optional<Nanos> fault_at;
+  safety::FaultAction action_at_end = safety::FaultAction::none;
+  for (Nanos t = session.next_time(); t <= from_seconds(7.0); t = session.next_time()) {
+    if (!corrupted && t > corrupt_at) {
+      ASSERT_FALSE(rig.world().truth().fallen) << rig.world().truth().fall_reason;
+      ASSERT_EQ(session.loop().decision().state, states::State::stand);
+      sim::faults::FaultSpec nan;
+      nan.target = *sim::faults::parse_target("subject_engine").target;
+      nan.mode = sim::faults::Mode::nan;
+      sim::faults::corrupt_engine_state(nan, rig.world());
+      samples_at_corruption = rig.devices().sensors().samples_sent();
+      corrupted = true;
+    }
+    std::optional<states::Command> cmd;
+    if (!pending.empty() && pending.front().t <= t) {
+      cmd = pending.front().command;
+      pending.pop_front();
+    }
+    const TickRecord& r = session.step(cmd);
+    if (r.state == states::State::fault && !fault_at) fault_at = t;
+    action_at_end = r.action;
+  }
+  ASSERT_TRUE(corrupted);
+  ASSERT_TRUE(rig.world().engine_fault());
+  EXPECT_NE(rig.world().engine_fault()->find("MuJoCo"), std::string::npos);
+  // At most the sample of the SYNC already under way when the engine failed.
+  EXPECT_LE(rig.devices().sensors().samples_sent(), samples_at_corruption + 1);
+  ASSERT_TRUE(fault_at);
+  EXPECT_GE(*fault_at, corrupt_at);
+  EXPECT_LE(*fault_at, corrupt_at + from_ms(150)) << "100 ms staleness timeout";
+  EXPECT_EQ(action_at_end, safety::FaultAction::hold_baseline);
+  EXPECT_TRUE(session.loop().safety().flags().flags[static_cast<std::size_t>(
+                  safety::FlagId::force_plate_left_stale)].raised);
 }
 
 TEST(CanSession, RefusesAProfileTheBusCannotCarry) {
