@@ -24,6 +24,16 @@ config::Profile permissive() {
   return p;
 }
 
+// The file's first [[expect]], a within_s window [from, to]; the test says what it must show.
+Expectation within_window(Nanos from, Nanos to) {
+  Expectation x;
+  x.key = "expect[1]";
+  x.within = true;
+  x.from = from;
+  x.to = to;
+  return x;
+}
+
 safety::SafeStimCommand command(safety::Interlock& interlock, Nanos t, double pw) {
   std::vector<double> request(s1().muscles.size(), pw);
   safety::InterlockContext ctx;
@@ -119,11 +129,7 @@ Scenario scenario_with(std::vector<Expectation> xs) {
 }
 
 TEST(ExpectationJudge, WithinReportsTheFirstMatchingTick) {
-  Expectation x;
-  x.key = "expect[1]";
-  x.within = true;
-  x.from = from_seconds(1.0);
-  x.to = from_seconds(2.0);
+  Expectation x = within_window(from_seconds(1.0), from_seconds(2.0));
   x.state = states::State::fault;
   x.action = safety::FaultAction::hold_baseline;
   const Scenario s = scenario_with({x});
@@ -144,11 +150,7 @@ TEST(ExpectationJudge, WithinReportsTheFirstMatchingTick) {
 }
 
 TEST(ExpectationJudge, WithinFailsWhenTheWindowNeverShowsItAndSaysWhatItShowed) {
-  Expectation x;
-  x.key = "expect[1]";
-  x.within = true;
-  x.from = from_seconds(1.0);
-  x.to = from_seconds(2.0);
+  Expectation x = within_window(from_seconds(1.0), from_seconds(2.0));
   x.state = states::State::fault;
   const Scenario s = scenario_with({x});
   ExpectationJudge judge(s, s1());
@@ -194,11 +196,7 @@ TEST(ExpectationJudge, AlwaysKeepsTheFirstViolation) {
 }
 
 TEST(ExpectationJudge, FlagsAndReasonsMustBeSeenAtTheSameTick) {
-  Expectation x;
-  x.key = "expect[1]";
-  x.within = true;
-  x.from = 0;
-  x.to = from_seconds(1.0);
+  Expectation x = within_window(0, from_seconds(1.0));
   x.flag = safety::FlagId::walker_stale;
   x.reason = states::ReasonCode::fault_raised;
   const Scenario s = scenario_with({x});

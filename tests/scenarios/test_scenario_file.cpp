@@ -4,9 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "app/scenario_file.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace stance::app {
 namespace {
@@ -15,14 +15,6 @@ namespace fs = std::filesystem;
 
 class ScenarioFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("stance_scenario_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   fs::path write(const std::string& text, const std::string& name = "s.toml") {
     const fs::path p = dir_ / name;
     std::ofstream(p) << text;
@@ -48,7 +40,7 @@ class ScenarioFile : public ::testing::Test {
     return nullptr;
   }
 
-  fs::path dir_;
+  stance::test::TestDir dir_{"stance_scenario"};
 };
 
 const std::string kHeader = R"([scenario]

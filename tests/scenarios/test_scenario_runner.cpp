@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "app/scenario_command.hpp"
 #include "app/scenario_runner.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace stance::app {
 namespace {
@@ -18,13 +18,6 @@ namespace fs = std::filesystem;
 
 class ScenarioRunner : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("stance_runner_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
@@ -55,7 +48,7 @@ class ScenarioRunner : public ::testing::Test {
     return {status, text};
   }
 
-  fs::path dir_;
+  stance::test::TestDir dir_{"stance_runner"};
   Scenario scenario_;
   config::Profile profile_;
 };

@@ -5,8 +5,6 @@
 // `stance scenario --record`, in a process of its own so that a crash would show as one.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -15,6 +13,7 @@
 #include "app/scenario_file.hpp"
 #include "config/load.hpp"
 #include "tests/support/run_command.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace stance::app {
 namespace {
@@ -26,21 +25,12 @@ constexpr double kFaultAtS = 6.0;  // the scenario's [[at]] subject_engine t_s
 constexpr double kDurationS = 8.0;
 constexpr double kTickS = 0.01;  // the control loop's period (100 Hz)
 
-fs::path fresh_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() /
-                       ("stance_engine_fault_" + std::to_string(::getpid()) + "_" + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 bool has_flag(const std::string& active_flags, const std::string& flag) {
   return (";" + active_flags + ";").find(";" + flag + ";") != std::string::npos;
 }
 
 TEST(SubjectEngineFault, EndsTheRunAsASubjectFaultHandledAsLostSensorsAndKeepsTheRecording) {
-  const fs::path dir = fresh_dir();
+  const stance::test::TestDir dir("stance_engine_fault");
   const fs::path csv = dir / "engine.csv";
   const test::CommandResult r = test::run_command(std::string(STANCE_EXE) + " scenario --quiet --record " +
                                                   csv.string() + " " + kScenario.string());
@@ -97,14 +87,13 @@ TEST(SubjectEngineFault, EndsTheRunAsASubjectFaultHandledAsLostSensorsAndKeepsTh
       ASSERT_EQ(rec.numbers("pw_" + m.name)[i], m.p_norm_us) << m.name << " at t = " << t[i];
     }
   }
-  fs::remove_all(dir);
 }
 
 // Only the 3-D subject has an engine: a scenario asking to corrupt or to see an engine fault on
 // another model is refused before anything runs, naming the key, whether the file says so or
 // the command line overrides the file's model.
 TEST(SubjectEngineFault, IsRefusedNamingTheKeyWhenTheModelIsNot3d) {
-  const fs::path dir = fresh_dir();
+  const stance::test::TestDir dir("stance_engine_fault");
   std::ifstream in(kScenario);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string model_line = "model = \"3d\"\n";
@@ -131,7 +120,6 @@ TEST(SubjectEngineFault, IsRefusedNamingTheKeyWhenTheModelIsNot3d) {
   EXPECT_NE(r.output.find("at[2].fault"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("this run's model is two-plane"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(csv)) << "a refused scenario must not start a recording";
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -4,6 +4,10 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace stance::test {
@@ -25,6 +29,19 @@ inline CommandResult run_command(const std::string& command) {
   while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
   const int status = pclose(p);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// The same with stdout and stderr written to the file `log` (kept for a look after a failure,
+// and a file rather than a pipe for programs that run a while), then read back into output.
+inline CommandResult run_command_logged(const std::string& command, const std::filesystem::path& log) {
+  CommandResult r;
+  const int status = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
+  r.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::ostringstream text;
+  text << in.rdbuf();
+  r.output = text.str();
   return r;
 }
 

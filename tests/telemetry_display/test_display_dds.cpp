@@ -3,18 +3,16 @@
 // after --wait. Runs the real executable in another process.
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "display_fixture.hpp"
 #include "telemetry/display/frame_writer.hpp"
 #include "telemetry/idl/TelemetryPubSubTypes.h"
 #include "telemetry/participant.hpp"
 #include "telemetry/topics.hpp"
+#include "tests/support/run_command.hpp"
 
 namespace stance::display {
 namespace {
@@ -50,23 +48,13 @@ msg::DisplayState to_message(const DisplayState& s) {
   return m;
 }
 
-struct ProcessResult {
-  int exit_code = -1;
-  std::string output;
-};
+using ProcessResult = ::stance::test::CommandResult;
 
 ProcessResult run_display(const std::string& args, const std::filesystem::path& log) {
-  const std::string command = "'" + std::string(STANCE_DISPLAY_EXE) + "' --transport loopback --domain " +
-                              std::to_string(test_domain()) + " " + args + " > '" +
-                              log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  ProcessResult run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::ostringstream text;
-  text << in.rdbuf();
-  run.output = text.str();
-  return run;
+  return ::stance::test::run_command_logged("'" + std::string(STANCE_DISPLAY_EXE) +
+                                                "' --transport loopback --domain " +
+                                                std::to_string(test_domain()) + " " + args,
+                                            log);
 }
 
 TEST(StanceDisplayDds, DrawsThePublishedStateEvenWhenStartedAfterIt) {

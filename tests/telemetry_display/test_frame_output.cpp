@@ -2,16 +2,14 @@
 // end on a replay file, its frames checked pixel by pixel.
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
-#include <sys/wait.h>
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "display_fixture.hpp"
 #include "telemetry/display/display_state_json.hpp"
 #include "telemetry/display/frame_writer.hpp"
 #include "telemetry/display/replay_source.hpp"
+#include "tests/support/run_command.hpp"
 
 namespace stance::display {
 namespace {
@@ -53,23 +51,12 @@ TEST(PngFrameWriter, RefusesAPathThatIsAFile) {
 
 // ---- stance-display, end to end ----
 
-struct ProcessResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using ProcessResult = ::stance::test::CommandResult;
 
 ProcessResult run_display(const std::string& args, const std::filesystem::path& log,
-                const std::string& env = "") {
-  const std::string command =
-      env + " '" + std::string(STANCE_DISPLAY_EXE) + "' " + args + " > '" + log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  ProcessResult run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::ostringstream text;
-  text << in.rdbuf();
-  run.output = text.str();
-  return run;
+                          const std::string& env = "") {
+  return ::stance::test::run_command_logged(env + " '" + std::string(STANCE_DISPLAY_EXE) + "' " + args,
+                                            log);
 }
 
 // Four states with the CoP walking to the right, the last one with no valid CoP.
