@@ -25,6 +25,16 @@ constexpr double kFaultAtS = 6.0;  // the scenario's [[at]] subject_engine t_s
 constexpr double kDurationS = 8.0;
 constexpr double kTickS = 0.01;  // the control loop's period (100 Hz)
 
+// What load_scenario says when it refuses `file`.
+std::string refusal_of(const fs::path& file) {
+  try {
+    load_scenario(file);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
 bool has_flag(const std::string& active_flags, const std::string& flag) {
   return (";" + active_flags + ";").find(";" + flag + ";") != std::string::npos;
 }
@@ -101,15 +111,10 @@ TEST(SubjectEngineFault, IsRefusedNamingTheKeyWhenTheModelIsNot3d) {
   text.erase(text.find(model_line), model_line.size());
   const fs::path two_plane = dir / "two_plane.toml";
   std::ofstream(two_plane) << text;
-  try {
-    load_scenario(two_plane);
-    ADD_FAILURE() << "a subject_engine fault was accepted on the two-plane subject";
-  } catch (const config::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("at[2].fault"), std::string::npos) << what;
-    EXPECT_NE(what.find("model = \"3d\""), std::string::npos) << what;
-    EXPECT_NE(what.find("expect[2].subject_fault"), std::string::npos) << what;
-  }
+  const std::string what = refusal_of(two_plane);
+  EXPECT_NE(what.find("at[2].fault"), std::string::npos) << what;
+  EXPECT_NE(what.find("model = \"3d\""), std::string::npos) << what;
+  EXPECT_NE(what.find("expect[2].subject_fault"), std::string::npos) << what;
 
   const fs::path csv = dir / "never.csv";
   const test::CommandResult r = test::run_command(std::string(STANCE_EXE) +
