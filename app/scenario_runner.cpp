@@ -174,6 +174,11 @@ ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profil
     judge.observe(obs);
   }
   if (recorder) recorder->close();
+  for (const sim::faults::FaultSpec* f : injector.unwritten_subject_faults()) {
+    run.notes.push_back(fmt::format("{}: never written: the subject was not standing (its engine "
+                                    "integrates only then) from the onset to the end",
+                                    f->describe()));
+  }
   for (const ScenarioEvent* e : commands) {
     run.notes.push_back(fmt::format("{} '{}' (t_s = {:g}) never reached the loop", e->key,
                                     e->command_text, to_seconds(e->t)));

@@ -92,6 +92,7 @@ void FaultInjector::install(drivers::DriverSet& set, Subject& world) {
 std::vector<const FaultSpec*> FaultInjector::corrupt_subject_until(Nanos t) {
   if (!installed_) throw std::logic_error("fault injection: corrupt_subject_until() before install()");
   std::vector<const FaultSpec*> written;
+  if (!engine_integrating(*subject_)) return written;
   for (std::size_t i = 0; i < specs_.size(); ++i) {
     const FaultSpec& s = specs_[i];
     if (s.target.device != TargetDevice::subject_engine || corrupted_[i] || s.onset > t) continue;
@@ -100,6 +101,16 @@ std::vector<const FaultSpec*> FaultInjector::corrupt_subject_until(Nanos t) {
     written.push_back(&s);
   }
   return written;
+}
+
+std::vector<const FaultSpec*> FaultInjector::unwritten_subject_faults() const {
+  std::vector<const FaultSpec*> out;
+  for (std::size_t i = 0; i < specs_.size(); ++i) {
+    if (specs_[i].target.device == TargetDevice::subject_engine && !corrupted_[i]) {
+      out.push_back(&specs_[i]);
+    }
+  }
+  return out;
 }
 
 bool FaultInjector::any_active(TargetDevice d, Mode m, Nanos t) const {

@@ -46,10 +46,14 @@ class FaultInjector {
   void install(drivers::DriverSet& set, Subject& world);
 
   // Writes every subject_engine fault whose onset is at or before t, and that was not written
-  // yet, into the subject's engine state (subject_engine_fault.hpp); returns those faults.
-  // Call before the subject is advanced to t, so the engine integrates the corrupted state
-  // on its way there. Throws std::logic_error before install().
+  // yet, into the subject's engine state (subject_engine_fault.hpp), provided the engine is
+  // integrating now (engine_integrating: the subject stands); returns those faults. Call with
+  // the time the subject has reached, before advancing it, so the engine integrates the
+  // corrupted state on its way on. Throws std::logic_error before install().
   std::vector<const FaultSpec*> corrupt_subject_until(Nanos t);
+  // The subject_engine faults not written yet (their onset not reached, or the subject not
+  // standing since), for the run's report.
+  std::vector<const FaultSpec*> unwritten_subject_faults() const;
 
   // The control loop misses its ticks while a control_loop stall is active.
   bool loop_stalled(Nanos t) const;

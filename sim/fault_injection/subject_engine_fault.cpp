@@ -23,6 +23,10 @@ std::string check_engine_target(const FaultSpec& spec, const Subject& subject) {
       to_string(subject.model()));
 }
 
+bool engine_integrating(const Subject& subject) {
+  return subject.model() == SubjectModel::three_d && subject.truth().phase == SubjectPhase::standing;
+}
+
 void corrupt_engine_state(const FaultSpec& spec, Subject& subject) {
   if (const std::string problem = check_engine_target(spec, subject); !problem.empty()) {
     throw std::invalid_argument("fault injection: " + problem);

@@ -16,6 +16,13 @@ namespace stance::sim::faults {
 // the rule broken, naming the subject that runs.
 std::string check_engine_target(const FaultSpec& spec, const Subject& subject);
 
+// Whether the subject's engine integrates its state now. Rung 2 is kinematic while seated and
+// in the transfers (sim/mujoco/mujoco_subject.hpp): its dynamics run only while standing, and a
+// rise's release replaces the engine's state, so a state corrupted before then would never be
+// integrated. The injector therefore writes a subject_engine fault at the first instant at or
+// after its onset when this is true.
+bool engine_integrating(const Subject& subject);
+
 // Writes the fault into the subject's engine state now: for `nan`, NaN into every generalized
 // velocity (mjData::qvel), the state MuJoCo integrates next. Throws std::invalid_argument when
 // check_engine_target() refuses.

@@ -11,6 +11,7 @@
 
 #include "app/recording_file.hpp"
 #include "app/scenario_file.hpp"
+#include "app/scenario_runner.hpp"
 #include "config/load.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/test_dir.hpp"
@@ -125,6 +126,54 @@ TEST(SubjectEngineFault, IsRefusedNamingTheKeyWhenTheModelIsNot3d) {
   EXPECT_NE(r.output.find("at[2].fault"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("this run's model is two-plane"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(csv)) << "a refused scenario must not start a recording";
+}
+
+// Rung 2 integrates only while standing (seated and in the transfers it is kinematic, and the
+// rise's release replaces the engine's state): a fault whose onset falls before that is written
+// when the subject first stands, never lost without a word.
+TEST(SubjectEngineFault, AnOnsetWhileSeatedIsWrittenOnceTheSubjectStandsOrReportedAsNeverWritten) {
+  const stance::test::TestDir dir("stance_engine_fault");
+  const std::string header = R"([scenario]
+subject = "S1"
+model = "3d"
+seed = 5
+duration_s = 6.0
+
+[[at]]
+t_s = 0.5
+fault = "subject_engine"
+mode = "nan"
+
+[[expect]]
+always = "pw_within_limits"
+)";
+  const auto run = [&](const std::string& text) {
+    std::ofstream(dir / "s.toml") << text;
+    const Scenario scenario = load_scenario(dir / "s.toml");
+    return run_scenario(scenario, load_scenario_profile(scenario));
+  };
+  const auto note_with = [](const ScenarioRun& r, const std::string& text) {
+    for (const std::string& n : r.notes) {
+      if (n.find(text) != std::string::npos) return n;
+    }
+    return std::string();
+  };
+
+  const ScenarioRun stood = run(header + "\n[[at]]\nt_s = 1.0\ncommand = \"stand\"\n");
+  ASSERT_FALSE(stood.engine_fault.empty()) << "the corruption was lost during the rise";
+  EXPECT_NE(stood.engine_fault.find("MuJoCo"), std::string::npos) << stood.engine_fault;
+  const std::string written = note_with(stood, "written into the subject's engine state at ");
+  ASSERT_FALSE(written.empty());
+  // The 3 s rise from 1 s ends at 4 s: written then, not at the onset.
+  const double at_s = std::stod(written.substr(written.rfind(" at ") + 4));
+  EXPECT_GE(at_s, 4.0) << written;
+  EXPECT_LT(at_s, 5.0) << written;
+  EXPECT_TRUE(stood.fell);
+  EXPECT_GE(stood.fell_at, from_seconds(at_s));
+
+  const ScenarioRun seated = run(header);  // never told to stand
+  EXPECT_TRUE(seated.engine_fault.empty()) << seated.engine_fault;
+  EXPECT_FALSE(note_with(seated, "never written").empty()) << format_report(Scenario{}, seated);
 }
 
 }  // namespace
