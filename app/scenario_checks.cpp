@@ -155,6 +155,10 @@ void ExpectationJudge::observe(const Observation& obs) {
     }
     std::string what = fmt::format("{}/{}", states::to_string(obs.state), safety::to_string(obs.action));
     if (!obs.loop_ran) what += " (loop stalled)";
+    if (x.subject_fault) {
+      what += obs.subject_fault.empty() ? " (no subject fault)"
+                                        : " (subject fault \"" + obs.subject_fault + "\")";
+    }
     if (tr.seen.empty() || tr.seen.back().second != what) tr.seen.emplace_back(obs.t, what);
   }
 }

@@ -195,6 +195,30 @@ TEST(ExpectationJudge, AlwaysKeepsTheFirstViolation) {
   EXPECT_NE(r[2].detail.find(s1().muscles[2].name), std::string::npos) << r[2].detail;
 }
 
+// subject_fault matches a tick whose subject reports an engine fault containing the text, and
+// nothing else: no fault, or a fault with another message.
+TEST(ExpectationJudge, SubjectFaultNeedsTheEngineMessageToContainTheText) {
+  Expectation x = within_window(0, from_seconds(1.0));
+  x.subject_fault = "weld drifted";
+  Expectation y = within_window(0, from_seconds(1.0));
+  y.subject_fault = "bad number in qvel";
+  const Scenario s = scenario_with({x, y});
+  ExpectationJudge judge(s, s1());
+  for (Nanos t = 0; t <= from_seconds(1.0); t += from_ms(10)) {
+    Observation o = at(t, nullptr);
+    if (t >= from_ms(500)) o.subject_fault = "MuJoCo: bad number in qvel (...) at t = 0.500 s";
+    judge.observe(o);
+  }
+  const auto r = judge.results();
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_FALSE(r[0].passed);
+  EXPECT_NE(r[0].detail.find("(no subject fault) from 0.000 s"), std::string::npos) << r[0].detail;
+  EXPECT_NE(r[0].detail.find("(subject fault \"MuJoCo: bad number in qvel"), std::string::npos)
+      << r[0].detail;
+  ASSERT_TRUE(r[1].passed);
+  EXPECT_EQ(r[1].at->t, from_ms(500));
+}
+
 TEST(ExpectationJudge, FlagsAndReasonsMustBeSeenAtTheSameTick) {
   Expectation x = within_window(0, from_seconds(1.0));
   x.flag = safety::FlagId::walker_stale;

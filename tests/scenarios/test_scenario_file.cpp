@@ -330,5 +330,30 @@ always = "pw_within_limits"
   }
 }
 
+// subject_fault (issue 13): the text an engine fault's message must contain; only a 3-D
+// scenario can expect one, and an empty text is no expectation.
+TEST_F(ScenarioFile, SubjectFaultIsTextTheEngineMessageContainsOnTheThreeDSubjectOnly) {
+  const std::string three_d = kHeader + "model = \"3d\"\n";
+  const std::string expect = "\n[[expect]]\nwithin_s = [1.0, 2.0]\nsubject_fault = ";
+  const Scenario s = load_scenario(write(three_d + expect + "\"MuJoCo\"\n", "ok.toml"));
+  ASSERT_EQ(s.expectations.size(), 1u);
+  EXPECT_EQ(s.expectations[0].subject_fault, "MuJoCo");
+  EXPECT_EQ(s.expectations[0].describe(), "within [1, 2] s: subject fault \"MuJoCo\"");
+
+  const auto empty = problems(three_d + expect + "\"\"\n");
+  const config::ConfigProblem* p = find(empty, "expect[1].subject_fault");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NE(p->rule.find("text the engine's message contains"), std::string::npos) << p->rule;
+
+  const auto two_plane = problems(kHeader + expect + "\"MuJoCo\"\n");
+  p = find(two_plane, "expect[1].subject_fault");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->value, "\"MuJoCo\"");
+  EXPECT_NE(p->rule.find("model = \"3d\""), std::string::npos) << p->rule;
+
+  const auto with_always = problems(three_d + "\n[[expect]]\nalways = \"no_fault\"\nsubject_fault = \"x\"\n");
+  EXPECT_NE(find(with_always, "expect[1].subject_fault"), nullptr);
+}
+
 }  // namespace
 }  // namespace stance::app
