@@ -24,6 +24,16 @@ config::Profile permissive() {
   return p;
 }
 
+// The file's first [[expect]], a within_s window [from, to]; the test says what it must show.
+Expectation within_window(Nanos from, Nanos to) {
+  Expectation x;
+  x.key = "expect[1]";
+  x.within = true;
+  x.from = from;
+  x.to = to;
+  return x;
+}
+
 safety::SafeStimCommand command(safety::Interlock& interlock, Nanos t, double pw) {
   std::vector<double> request(s1().muscles.size(), pw);
   safety::InterlockContext ctx;
@@ -119,11 +129,7 @@ Scenario scenario_with(std::vector<Expectation> xs) {
 }
 
 TEST(ExpectationJudge, WithinReportsTheFirstMatchingTick) {
-  Expectation x;
-  x.key = "expect[1]";
-  x.within = true;
-  x.from = from_seconds(1.0);
-  x.to = from_seconds(2.0);
+  Expectation x = within_window(from_seconds(1.0), from_seconds(2.0));
   x.state = states::State::fault;
   x.action = safety::FaultAction::hold_baseline;
   const Scenario s = scenario_with({x});
@@ -144,11 +150,7 @@ TEST(ExpectationJudge, WithinReportsTheFirstMatchingTick) {
 }
 
 TEST(ExpectationJudge, WithinFailsWhenTheWindowNeverShowsItAndSaysWhatItShowed) {
-  Expectation x;
-  x.key = "expect[1]";
-  x.within = true;
-  x.from = from_seconds(1.0);
-  x.to = from_seconds(2.0);
+  Expectation x = within_window(from_seconds(1.0), from_seconds(2.0));
   x.state = states::State::fault;
   const Scenario s = scenario_with({x});
   ExpectationJudge judge(s, s1());
@@ -193,12 +195,32 @@ TEST(ExpectationJudge, AlwaysKeepsTheFirstViolation) {
   EXPECT_NE(r[2].detail.find(s1().muscles[2].name), std::string::npos) << r[2].detail;
 }
 
+// subject_fault matches a tick whose subject reports an engine fault containing the text, and
+// nothing else: no fault, or a fault with another message.
+TEST(ExpectationJudge, SubjectFaultNeedsTheEngineMessageToContainTheText) {
+  Expectation x = within_window(0, from_seconds(1.0));
+  x.subject_fault = "weld drifted";
+  Expectation y = within_window(0, from_seconds(1.0));
+  y.subject_fault = "bad number in qvel";
+  const Scenario s = scenario_with({x, y});
+  ExpectationJudge judge(s, s1());
+  for (Nanos t = 0; t <= from_seconds(1.0); t += from_ms(10)) {
+    Observation o = at(t, nullptr);
+    if (t >= from_ms(500)) o.subject_fault = "MuJoCo: bad number in qvel (...) at t = 0.500 s";
+    judge.observe(o);
+  }
+  const auto r = judge.results();
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_FALSE(r[0].passed);
+  EXPECT_NE(r[0].detail.find("(no subject fault) from 0.000 s"), std::string::npos) << r[0].detail;
+  EXPECT_NE(r[0].detail.find("(subject fault \"MuJoCo: bad number in qvel"), std::string::npos)
+      << r[0].detail;
+  ASSERT_TRUE(r[1].passed);
+  EXPECT_EQ(r[1].at->t, from_ms(500));
+}
+
 TEST(ExpectationJudge, FlagsAndReasonsMustBeSeenAtTheSameTick) {
-  Expectation x;
-  x.key = "expect[1]";
-  x.within = true;
-  x.from = 0;
-  x.to = from_seconds(1.0);
+  Expectation x = within_window(0, from_seconds(1.0));
   x.flag = safety::FlagId::walker_stale;
   x.reason = states::ReasonCode::fault_raised;
   const Scenario s = scenario_with({x});

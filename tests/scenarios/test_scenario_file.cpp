@@ -4,9 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "app/scenario_file.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace stance::app {
 namespace {
@@ -15,14 +15,6 @@ namespace fs = std::filesystem;
 
 class ScenarioFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("stance_scenario_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   fs::path write(const std::string& text, const std::string& name = "s.toml") {
     const fs::path p = dir_ / name;
     std::ofstream(p) << text;
@@ -48,7 +40,7 @@ class ScenarioFile : public ::testing::Test {
     return nullptr;
   }
 
-  fs::path dir_;
+  stance::test::TestDir dir_{"stance_scenario"};
 };
 
 const std::string kHeader = R"([scenario]
@@ -336,6 +328,31 @@ always = "pw_within_limits"
       EXPECT_NE(p->rule.find("3d (rung 2"), std::string::npos) << p->rule;
     }
   }
+}
+
+// subject_fault (issue 13): the text an engine fault's message must contain; only a 3-D
+// scenario can expect one, and an empty text is no expectation.
+TEST_F(ScenarioFile, SubjectFaultIsTextTheEngineMessageContainsOnTheThreeDSubjectOnly) {
+  const std::string three_d = kHeader + "model = \"3d\"\n";
+  const std::string expect = "\n[[expect]]\nwithin_s = [1.0, 2.0]\nsubject_fault = ";
+  const Scenario s = load_scenario(write(three_d + expect + "\"MuJoCo\"\n", "ok.toml"));
+  ASSERT_EQ(s.expectations.size(), 1u);
+  EXPECT_EQ(s.expectations[0].subject_fault, "MuJoCo");
+  EXPECT_EQ(s.expectations[0].describe(), "within [1, 2] s: subject fault \"MuJoCo\"");
+
+  const auto empty = problems(three_d + expect + "\"\"\n");
+  const config::ConfigProblem* p = find(empty, "expect[1].subject_fault");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NE(p->rule.find("text the engine's message contains"), std::string::npos) << p->rule;
+
+  const auto two_plane = problems(kHeader + expect + "\"MuJoCo\"\n");
+  p = find(two_plane, "expect[1].subject_fault");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->value, "\"MuJoCo\"");
+  EXPECT_NE(p->rule.find("model = \"3d\""), std::string::npos) << p->rule;
+
+  const auto with_always = problems(three_d + "\n[[expect]]\nalways = \"no_fault\"\nsubject_fault = \"x\"\n");
+  EXPECT_NE(find(with_always, "expect[1].subject_fault"), nullptr);
 }
 
 }  // namespace
