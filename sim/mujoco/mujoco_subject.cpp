@@ -282,6 +282,7 @@ void MujocoSubject::release() {
   }
   // Continue from the settled copy: its body, its arms' state and reference, its plates.
   mj_copyData(engine_.data, engine_.model, settled_->engine_.data);
+  engine_.data->time = to_seconds(physics_time_);  // the engine's clock (in its messages) is ours
   ue_ = settled_->ue_;
   shoulder_reference_ = settled_->shoulder_reference_;
   target_at_release_mm_ = settled_->target_at_release_mm_;
@@ -305,6 +306,7 @@ void MujocoSubject::release_from_reference() {
     for (std::size_t h = 0; h < kHingeCount; ++h) engine_.data->qpos[qpos_adr_[h]] = 0.0;
     for (int v = 0; v < engine_.model->nv; ++v) engine_.data->qvel[v] = 0.0;
   }
+  engine_.data->time = to_seconds(physics_time_);
   mj_forward(engine_.model, engine_.data);
   shoulder_reference_ = shoulders();
   target_at_release_mm_ = target_mm_;
