@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "app/recording_file.hpp"
 #include "app/run_command.hpp"
 
@@ -30,7 +32,11 @@ struct Session {
 };
 
 Session run(const std::string& model) {
-  const fs::path dir = fs::temp_directory_path() / ("stance_rungs_" + model);
+  // One directory per test and process: ctest runs this binary's tests in parallel.
+  const fs::path dir = fs::temp_directory_path() /
+                       ("stance_rungs_" + model + "_" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                        std::to_string(::getpid()));
   fs::create_directories(dir);
   app::RunOptions o;
   o.subject = std::string(STANCE_SOURCE_DIR) + "/config/subjects/S1.toml";
