@@ -34,6 +34,7 @@ struct Model {
     std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "m.xml")], xml.data(), xml.size());
     char error[500] = "";
     m = mj_loadXML("m.xml", vfs.get(), error, sizeof error);
+    mj_deleteFileVFS(vfs.get(), "m.xml");  // the VFS owns the file's buffer
     if (m == nullptr) throw std::runtime_error(error);
     d = mj_makeData(m);
   }
