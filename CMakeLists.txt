@@ -26,7 +26,9 @@ if(STANCE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(STANCE_TSAN)
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # As for ASan above: GCC 12 at the sanitizer builds' -O1 reports -Wmaybe-uninitialized false
+  # positives (std::optional members); a warning there, an error everywhere else.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=thread)
 endif()
 

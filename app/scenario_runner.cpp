@@ -124,7 +124,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profil
   }
 
   std::uint64_t instant = 0;
-  std::optional<Nanos> stalled_since;  // the first missed tick of the stall under way
+  Nanos stalled_since = -1;     // the first missed tick of the stall under way; -1: none
   bool watchdog_fired = false;         // during that stall
   for (Nanos t = session.next_time(); t <= scenario.duration; t = session.next_time(), ++instant) {
     // Engine corruption goes into the state the subject has reached (the last instant's time,
@@ -135,22 +135,22 @@ ScenarioRun run_scenario(const Scenario& scenario, const config::Profile& profil
                                       f->describe(), to_seconds(session.now())));
     }
     if (injector.loop_stalled(t)) {
-      if (!stalled_since) stalled_since = t;
+      if (stalled_since < 0) stalled_since = t;
       if (session.stall_tick()) {
         watchdog_fired = true;
         run.notes.push_back(fmt::format(
             "the control loop missed its ticks from {:.3f} s; the watchdog wrote hold_baseline "
-            "at {:.3f} s", to_seconds(*stalled_since), to_seconds(t)));
+            "at {:.3f} s", to_seconds(stalled_since), to_seconds(t)));
       }
       ++run.ticks_stalled;
       judge.observe(observer.observe(instant, false, watchdog_fired));
       continue;
     }
-    if (stalled_since) {
+    if (stalled_since >= 0) {
       // The tick that should have run at the stall's start finished only now: the overrun
       // check of this tick sees that duration.
-      session.loop().note_tick_duration(t - *stalled_since);
-      stalled_since.reset();
+      session.loop().note_tick_duration(t - stalled_since);
+      stalled_since = -1;
       watchdog_fired = false;
     }
     std::optional<states::Command> command;
