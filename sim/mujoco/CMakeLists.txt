@@ -3,10 +3,12 @@
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(stance_sim_mujoco STATIC
+  arm_scaled_moments.cpp
   engine.cpp
   engine_messages.cpp
   foot_wrench.cpp
   mjcf_model.cpp
+  moment_arms.cpp
   mujoco_pose.cpp
   mujoco_sensors.cpp
   mujoco_subject.cpp

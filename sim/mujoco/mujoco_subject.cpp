@@ -118,6 +118,7 @@ MujocoSubject::MujocoSubject(const config::Profile& profile, const SimOptions& o
                  p.fatigue = options.fatigue;
                  return p;
                }()),
+      muscle_arms_(muscles_),
       ue_(upper_extremity_params(profile.upper_extremity), segments_.weight_n(), dt_s_),
       ankle_noise_(derive_seed(options.seed, noise::kAnkleStream),
                    noise::kAnkleNoiseNm * options.postural_noise_scale),
@@ -330,7 +331,9 @@ void MujocoSubject::step_standing(Nanos t) {
 
 void MujocoSubject::apply_forces() {
   // Muscles: the shared table's moments (sim/muscle_table.cpp) at this state's joint angles,
-  // each positive in its DOF's sense, onto the hinges whose positive sense they match.
+  // each scaled by its Delp 1990 moment arm's ratio to the reference posture's
+  // (arm_scaled_moments.hpp), each positive in its DOF's sense, onto the hinges whose positive
+  // sense they match.
   JointKinematics k;
   const double lumbar_flexion = hinge_angle(Hinge::lumbar_flexion);
   const double lumbar_flexion_rate = hinge_rate(Hinge::lumbar_flexion);
@@ -356,7 +359,7 @@ void MujocoSubject::apply_forces() {
     r[d_(MuscleDof::trunk_lateral)] = toward * bend_left_rate;
   }
   JointMoments m;
-  add_muscle_moments(muscles_, k, m);
+  muscle_arms_.add(muscles_, k, m);
   muscle_moment_.fill(0.0);
   for (std::size_t s = 0; s < 2; ++s) {
     const Side side = static_cast<Side>(s);

@@ -35,6 +35,7 @@
 #include "config/profile.hpp"
 #include "sim/actuator.hpp"
 #include "sim/muscle.hpp"
+#include "sim/mujoco/arm_scaled_moments.hpp"
 #include "sim/mujoco/engine.hpp"
 #include "sim/mujoco/mjcf_model.hpp"
 #include "sim/mujoco/segment_parameters.hpp"
@@ -163,6 +164,7 @@ class MujocoSubject final : public Subject {
   Nanos physics_time_ = 0;
 
   MuscleBank muscles_;
+  mujoco::ArmScaledMoments muscle_arms_;  // the muscles' moment arms (Delp 1990), per action
   UpperExtremity ue_;
   PullActuator actuator_;
   PosturalNoise ankle_noise_, hip_noise_, coronal_noise_;

@@ -5,6 +5,7 @@ stance_add_test(test_sim_mujoco
   SOURCES
     test_joint_sensors.cpp
     test_mujoco_conventions.cpp
+    test_mujoco_moment_arms.cpp
     test_mujoco_muscles.cpp
     test_mujoco_perturbations.cpp
     test_mujoco_statics.cpp
