@@ -67,8 +67,9 @@ constexpr std::array<MomentArmCurve, 21> kCurves{{
     {"sm", D::hip_ext, -90, 10, 12,
      {0.0322, 0.0393, 0.0456, 0.0507, 0.0546, 0.0570, 0.0578, 0.0568, 0.0539, 0.0492, 0.0426,
       0.0343}},
-    // Semimembranosus adducts at neutral and in adduction, abducts past ~18 deg of abduction
-    // (Delp's geometry): the ratio changes sign there, and so does the moment.
+    // Semimembranosus adducts at neutral and more so in abduction; its arm crosses zero at
+    // ~18 deg of adduction, beyond which it abducts (Delp's geometry): the ratio changes sign
+    // there, and so does the moment.
     {"sm", D::hip_abd, -30, 10, 7, {0.0073, 0.0010, -0.0053, -0.0114, -0.0171, -0.0222, -0.0264}},
     {"sm", D::knee_ext, -90, 5, 20,
      {-0.0305, -0.0329, -0.0350, -0.0367, -0.0381, -0.0392, -0.0399, -0.0403, -0.0404, -0.0402,
