@@ -18,11 +18,13 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 //
 // Source: Delp et al. 1990 (IEEE TBME 37:757) lower-limb model, geometry as distributed in
 // OpenSim gait2392 (opensim-org/opensim-models, Models/Gait2392_Simbody/
-// gait2392_thelen2003muscle.osim: its muscle path points, conditional and moving points, and
-// the knee's coupled tibial translation, all from Delp 1990; the back joint and the erector
-// spinae path, "ercspn", from Anderson & Pandy 1999, Comput Methods Biomech Biomed Eng 2:201).
+// gait2392_thelen2003muscle.osim at commit 20a888b9655e, file last changed 2023-12-01: its
+// muscle path points, conditional and moving points, and the knee's coupled tibial
+// translation, after Delp 1990; the back joint and the erector spinae path, "ercspn", of the
+// same model, whose credits base its low back on Anderson & Pandy 1999, Comput Methods Biomech
+// Biomed Eng 2:201). The right side's geometry; the left is its mirror.
 // Moment arms computed by central finite differences of the path length, r = -dL/dq
-// (h = 1e-6 rad), every other coordinate at 0, by tools/delp_moment_arms.py (it reads the model
+// (h = 1e-6 rad), every other coordinate at 0, by scripts/delp_moment_arms.py (it reads the model
 // from a path the user gives; the model is not part of stance). A group's arm is its members'
 // mean weighted by their maximum isometric forces (the model's), the members that cross the
 // DOF only:

@@ -31,7 +31,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // extension, hip abduction, trunk extension), and the arm at the upright posture (m) from
 // Delp et al. 1990's geometry as distributed in OpenSim gait2392 (erector spinae: Anderson &
 // Pandy 1999 in the same model), computed by finite differences of the path length
-// (tools/delp_moment_arms.py on Models/Gait2392_Simbody/gait2392_thelen2003muscle.osim of
+// (scripts/delp_moment_arms.py on Models/Gait2392_Simbody/gait2392_thelen2003muscle.osim of
 // opensim-org/opensim-models). The bound, 0.5 mm, is a transcription check at the model's
 // reading; the literature's spread between subjects is wider.
 struct ArmRow {

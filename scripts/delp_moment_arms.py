@@ -3,7 +3,7 @@
 geometry of Delp et al. 1990, IEEE TBME 37:757; the back joint and erector spinae of Anderson &
 Pandy 1999), for sim/mujoco/moment_arms.cpp.
 
-Usage: tools/delp_moment_arms.py PATH/TO/gait2392_thelen2003muscle.osim
+Usage: scripts/delp_moment_arms.py PATH/TO/gait2392_thelen2003muscle.osim
 
 The model is not part of stance: give the path of a copy (e.g. opensim-org/opensim-models,
 Models/Gait2392_Simbody/gait2392_thelen2003muscle.osim). The script reads the right side's
@@ -301,8 +301,9 @@ def main():
             knots = DOFS[dof][2]
             arms = [group_arm(model, members, dof, a) for a in knots]
             print("// %s %s (%s)" % (group, dof, ", ".join(members)))
-            print("{\"%s\", D::%s, %d, %d, {%s}}," % (
-                group, dof, knots[0], knots[1] - knots[0], ", ".join("%.4f" % r for r in arms)))
+            print("{\"%s\", D::%s, %d, %d, %d, {%s}}," % (
+                group, dof, knots[0], knots[1] - knots[0], len(knots),
+                ", ".join("%.4f" % r for r in arms)))
 
 
 if __name__ == "__main__":
