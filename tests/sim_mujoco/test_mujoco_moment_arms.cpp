@@ -142,6 +142,60 @@ TEST(MomentArms, ACurveWithoutAReferenceKnotIsRefused) {
   EXPECT_THROW(ArmRatio{zero_at_reference}, std::logic_error);
 }
 
+// Every S2 muscle at full activation, the joints moving: at the reference posture rung 2's
+// moments are rung 1's (add_muscle_moments) bit for bit, the moment-velocity factor included;
+// flexed, each DOF's moment is rung 1's terms with the arm ratio on the moment and on the
+// joint rate the moment-velocity factor sees.
+TEST(ArmScaledMoments, AreRung1sAtTheReferenceAndScaleMomentAndRateAway) {
+  const config::Profile p = subject("S2");
+  MuscleBank bank(p.muscles, MuscleParams{});
+  for (const config::Muscle& m : p.muscles) {
+    bank.command(m.channel, static_cast<int>(m.saturation_us + 1), m.amplitude_ma, 0);
+  }
+  for (int i = 1; i <= 2000; ++i) bank.step(from_ms(i), 0.001);
+  const mujoco::ArmScaledMoments arms(bank);
+
+  JointKinematics k;
+  for (std::size_t s = 0; s < 2; ++s) {
+    for (std::size_t d = 0; d < kMuscleDofCount; ++d) {
+      k.rate[s][d] = 0.3 * (1.0 + static_cast<double>(d)) * (s == 0 ? 1.0 : -1.0);
+    }
+  }
+  JointMoments rung1, rung2;
+  add_muscle_moments(bank, k, rung1);
+  arms.add(bank, k, rung2);
+  for (std::size_t s = 0; s < 2; ++s) {
+    for (std::size_t d = 0; d < kMuscleDofCount; ++d) {
+      EXPECT_EQ(rung2.moment[s][d], rung1.moment[s][d]) << "side " << s << " dof " << d;
+    }
+  }
+
+  // Right knee flexed 60 deg, extending at 1 rad/s: the vasti's arm ratio 0.0360 / 0.0456.
+  JointKinematics flexed;
+  flexed.angle[0][static_cast<std::size_t>(D::knee_ext)] = -60.0 * kDeg;
+  flexed.rate[0][static_cast<std::size_t>(D::knee_ext)] = 1.0;
+  JointMoments got;
+  arms.add(bank, flexed, got);
+  double expected = 0.0;
+  for (std::size_t i = 0; i < bank.size(); ++i) {
+    const MuscleUnit& u = bank[i];
+    if (u.side != Side::right) continue;
+    for (std::size_t a = 0; a < u.group->action_count; ++a) {
+      const MuscleAction& act = u.group->actions[a];
+      if (act.dof != D::knee_ext) continue;
+      const double sign = act.max_moment_nm > 0.0 ? 1.0 : -1.0;
+      const double ratio = arms.ratio(i, a, -60.0 * kDeg);
+      expected += u.drive() * act.max_moment_nm * u.share *
+                  u.angle_curves[a].factor(sign * 60.0 * kDeg) *
+                  moment_velocity_factor(sign * ratio * 1.0) * ratio;
+      if (u.group->abbrev == "va") {
+        EXPECT_NEAR(ratio, 0.0360 / 0.0456, 1e-12);
+      }
+    }
+  }
+  EXPECT_NEAR(got.at(Side::right, D::knee_ext), expected, 1e-9 * std::abs(expected));
+}
+
 // The engine's muscle moment with one muscle at full activation, at a hinge angle set by hand,
 // over the same at the reference posture: Delp's arm ratio times the table's force-length
 // factor (sim/muscle_table.cpp angle_curve, written out here), the joint at rest.
