@@ -42,6 +42,35 @@ void judge(ParameterEstimate& e) {
   }
 }
 
+// How much the residuals' correlation from tick to tick inflates the variance of the
+// estimates: the residuals are samples of continuous signals, so far fewer of them are
+// independent than there are rows. Per signal, the AR(1) effective sample size factor
+// (1 + rho) / (1 - rho) from the lag-1 autocorrelation rho (Bretherton et al. 1999, J Climate
+// 12:1990, eq 31), weighted by the signal's share of the squared residuals since the pooled
+// sigma^2 is dominated by the largest residuals. rho is held to [0, 0.99].
+double variance_inflation(ResidualModel& model, const std::vector<double>& x) {
+  std::vector<double> r(model.residual_count());
+  model.evaluate(x.data(), r.data());
+  const std::size_t rows = r.size() / kSignalCount;
+  double weighted = 0.0, total = 0.0;
+  for (std::size_t s = 0; s < kSignalCount; ++s) {
+    const double* v = r.data() + s * rows;
+    double mean = 0.0;
+    for (std::size_t k = 0; k < rows; ++k) mean += v[k];
+    mean /= static_cast<double>(std::max<std::size_t>(1, rows));
+    double ss = 0.0, lag = 0.0;
+    for (std::size_t k = 0; k < rows; ++k) {
+      ss += (v[k] - mean) * (v[k] - mean);
+      if (k + 1 < rows) lag += (v[k] - mean) * (v[k + 1] - mean);
+    }
+    if (!(ss > 0.0)) continue;
+    const double rho = std::clamp(lag / ss, 0.0, 0.99);
+    weighted += ss * (1.0 + rho) / (1.0 - rho);
+    total += ss;
+  }
+  return total > 0.0 ? weighted / total : 1.0;
+}
+
 }  // namespace
 
 std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const ParameterChoice& choice,
@@ -50,6 +79,20 @@ std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const 
   const double m = static_cast<double>(model.residual_count());
   const double dof = std::max(1.0, m - static_cast<double>(p) - (fit.delay_fitted ? 1.0 : 0.0));
   std::vector<ParameterEstimate> out;
+  // sigma^2 per independent residual: the fit's mean square, inflated for the correlation.
+  const double inflation = variance_inflation(model, fit.x);
+  // Never below the instruments' own noise: a fit residual smaller than that (a noise-free
+  // simulated recording) is the optimiser's convergence, not information about the subject.
+  const auto sigma2_at = [&](double cost) {
+    return std::max(2.0 * cost / dof * inflation, model.instrument_variance());
+  };
+  // The continuous parameters refitted at the delay interval's two ends (the profile over
+  // the delay): a parameter that trades against the delay is uncertain by as much.
+  struct DelayEdge {
+    double delay_s = 0.0;
+    std::vector<double> x;
+  };
+  std::vector<DelayEdge> delay_edges;
 
   if (fit.delay_fitted) {
     const double q = options.physics_step_s;
@@ -60,10 +103,16 @@ std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const 
     // where the cost crosses the threshold, refit the others there: if that brings it back
     // under, the walk goes on from the refitted values (the profile, not the conditional
     // cost, decides the interval); if it brings it below the optimum, the search had stopped
-    // short and that delay becomes the optimum. Past 50 % of the estimate, or after
-    // kMaxWalkRefits refits, the delay is undetermined.
+    // short and that delay becomes the optimum (and the walk's refit budget starts again
+    // there: it had been spent on the search, not on the interval). Past 50 % of the
+    // estimate, or after kMaxWalkRefits refits past the optimum, the delay is undetermined.
+    // An optimum adopted on one side makes the other side's edge stale: both sides are
+    // walked again (at most kMaxWalkRounds times).
     constexpr int kMaxWalkRefits = 8;
+    constexpr int kMaxWalkRounds = 3;
     bool adopted = false;
+    bool adopted_in_walk = false;
+    std::vector<double> walked;  // the others where the last walk left them
     const auto walk = [&](double direction, double bound, bool& open) {
       std::vector<double> x = fit.x;
       double edge = fit.delay_s;
@@ -72,7 +121,7 @@ std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const 
       for (double d = fit.delay_s + direction * q;
            direction * (bound - d) >= -1e-12 && std::abs(d - fit.delay_s) <= kMaxRelativeHalfWidth * fit.delay_s + 1e-12;
            d += direction * q) {
-        const double threshold = fit.cost + 0.5 * kChi2One95 * (2.0 * fit.cost / dof);
+        const double threshold = fit.cost + 0.5 * kChi2One95 * sigma2_at(fit.cost);
         edge = d;
         model.set_delay(d);
         double c = cost_at(model, x);
@@ -87,23 +136,44 @@ std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const 
           fit.cost = c;
           fit.delay_s = d;
           fit.x = refitted;
-          adopted = true;
+          adopted = adopted_in_walk = true;
+          refits = 0;
         } else if (c > threshold) {
           open = false;
           break;
         }
         x = refitted;
       }
+      walked = x;
       return edge;
     };
     bool open_low = true, open_high = true;
-    e.upper_95 = walk(+1.0, choice.delay_bound.upper, open_high);
-    e.lower_95 = walk(-1.0, choice.delay_bound.lower, open_low);
+    std::vector<double> high_x, low_x;
+    for (int round = 0; round < kMaxWalkRounds; ++round) {
+      adopted_in_walk = false;
+      e.upper_95 = walk(+1.0, choice.delay_bound.upper, open_high);
+      high_x = walked;
+      // An optimum the upper walk adopted is where the lower walk starts: only the lower
+      // walk's adoption leaves the upper edge stale.
+      adopted_in_walk = false;
+      e.lower_95 = walk(-1.0, choice.delay_bound.lower, open_low);
+      low_x = walked;
+      if (!adopted_in_walk) break;
+    }
     model.set_delay(fit.delay_s);
     if (adopted) {
       fit.cost = least_squares(model, choice.parameters, fit.x, options.max_iterations,
                                options.relative_step, fit.iterations, &fit.termination);
     }
+    // Refit the others at each end of the delay interval, from where the walk left them.
+    for (auto [edge, x] : {std::pair{e.lower_95, low_x}, std::pair{e.upper_95, high_x}}) {
+      if (std::abs(edge - fit.delay_s) < 0.5 * q || choice.parameters.empty()) continue;
+      model.set_delay(edge);
+      least_squares(model, choice.parameters, x, 2 * options.search_iterations, options.relative_step,
+                    fit.iterations, nullptr, Differences::forward);
+      delay_edges.push_back({edge, x});
+    }
+    model.set_delay(fit.delay_s);
     e.estimate = fit.delay_s;
     std::sort(fit.delay_profile.begin(), fit.delay_profile.end(),
               [](const DelayPoint& a, const DelayPoint& b) { return a.delay_s < b.delay_s; });
@@ -136,7 +206,7 @@ std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const 
         }
       }
     }
-    const double sigma2 = 2.0 * fit.cost / dof;
+    const double sigma2 = sigma2_at(fit.cost);
     for (std::size_t i = 0; i < p; ++i) {
       const FitParameter& fp = choice.parameters[i];
       ParameterEstimate e;
@@ -151,7 +221,18 @@ std::vector<ParameterEstimate> confidence_intervals(ResidualModel& model, const 
         e.lower_95 = e.estimate - kZ95 * sd;
         e.upper_95 = e.estimate + kZ95 * sd;
       }
+      // The union with its values along the delay's profile.
+      std::string traded;
+      for (const DelayEdge& edge : delay_edges) {
+        const double v = edge.x[i] * fp.initial;
+        e.lower_95 = std::min(e.lower_95, v);
+        e.upper_95 = std::max(e.upper_95, v);
+        traded += fmt::format("{}{:.4g} at delay {:.3f} s", traded.empty() ? "" : ", ", v, edge.delay_s);
+      }
       judge(e);
+      if (!e.determined && !delay_edges.empty() && std::isfinite(e.upper_95 - e.lower_95)) {
+        e.why_not += " (it trades against the UE delay: " + traded + ")";
+      }
       out.push_back(e);
     }
   }

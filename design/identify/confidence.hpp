@@ -3,10 +3,16 @@
 // Continuous parameters: from the Jacobian at the optimum, covariance = sigma^2 (J^T J)^-1
 // with sigma^2 = sum of squared residuals / (residuals - parameters) (a pseudo-inverse when
 // J^T J is rank deficient; the directions it cannot see are undetermined). The residuals are
-// samples of continuous signals, correlated from tick to tick, so these intervals are lower
-// bounds on the true uncertainty. The UE delay: from the profile of the cost over delay
-// (sim: quantised, no gradient), the delays whose cost rises by less than chi^2_1(95 %) / 2
-// sigma^2 = 1.92 sigma^2 over the best (Ceres' cost is half the sum of squares).
+// samples of continuous signals, correlated from tick to tick: sigma^2 is inflated by the
+// residuals' AR(1) effective-sample-size factor (confidence.cpp), and never taken below the
+// instruments' noise (ResidualModel::instrument_variance): a noise-free simulated recording
+// fits to the optimiser's convergence, and intervals from that residual claimed a delay and
+// an intrinsic stiffness the truth lay outside of. The UE delay: from the
+// profile of the cost over delay (sim: quantised, no gradient), the delays whose cost rises
+// by less than chi^2_1(95 %) / 2 sigma^2 = 1.92 sigma^2 over the best (Ceres' cost is half
+// the sum of squares). The others are refitted at both ends of that interval and each one's
+// interval also spans its values there: the arms' delayed and intrinsic stiffness trade
+// against the delay, and an interval at the best delay alone hid that.
 #include <string>
 #include <vector>
 

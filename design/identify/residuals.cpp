@@ -29,7 +29,19 @@ const std::vector<double>& simulated(const SimulatedSignals& sim, std::size_t s)
 // about the sensors' resolution rather than blown up by a near-zero deviation.
 constexpr std::array<double, kSignalCount> kMinScale{0.5, 0.5, 0.5, 0.5};  // N, N, mm, mm
 
+// The instruments' noise (1 sigma per sample): the walker's two AMTI MCW-500 handle load
+// cells at 0.5 N each per axis, summed (sqrt 2 x 0.5 N), and the plates' CoP, ~0.3 mm per foot
+// under a standing load and less for the two feet together (sim/subject_noise.hpp gives the
+// same instruments to the simulated subject).
+constexpr std::array<double, kSignalCount> kInstrumentNoise{0.71, 0.71, 0.2, 0.2};  // N, N, mm, mm
+
 }  // namespace
+
+double ResidualModel::instrument_variance() const {
+  double sum = 0.0;
+  for (std::size_t s = 0; s < kSignalCount; ++s) sum += std::pow(kInstrumentNoise[s] / sd_[s], 2);
+  return sum / static_cast<double>(kSignalCount) / static_cast<double>(std::max<std::size_t>(1, rows_));
+}
 
 ResidualModel::ResidualModel(const RecordedSession& session, const config::Profile& subject,
                              const std::vector<FitParameter>& parameters, const ReplayOptions& options)

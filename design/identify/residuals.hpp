@@ -45,6 +45,10 @@ class ResidualModel {
   // Per signal fit errors at `x`.
   std::vector<SignalError> errors(const double* x);
   std::uint64_t simulations() const { return replay_.simulations(); }
+  // The variance of one residual that the instruments' noise alone gives (walker load cells,
+  // force plates), in the residuals' units: no recording tells the parameters apart better
+  // than its instruments resolve, however small its fit residual (a noise-free simulation).
+  double instrument_variance() const;
 
  private:
   const RecordedSession& session_;
