@@ -1,6 +1,7 @@
 # Subject profiles and site limits: TOML in, validated plain data (config/profile.hpp) out.
 add_library(stance_config STATIC
   describe.cpp
+  joint_network_file.cpp
   limits.cpp
   load.cpp
   load_profile.cpp

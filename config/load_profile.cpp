@@ -2,9 +2,13 @@
 // subjects from the README), so every key outside that set is an error, not ignored.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <regex>
 #include <string>
+#include <vector>
 
+#include "config/joint_network_file.hpp"
 #include "config/load.hpp"
 #include "config/model_bounds.hpp"
 #include "config/muscles.hpp"
@@ -302,6 +306,82 @@ void read_joint_sensors(TableReader& root, JointSensorModel& js) {
   }
 }
 
+// Seed 000 (000_cc065218b069bf0a.txt) §II.H bounds every eq 4 gain to [0, 20].
+constexpr double kAnnPdGainMax = 20.0;
+namespace fs = std::filesystem;
+
+// [joint_feedback]: which joint controller `joint` mode runs, and for ann_pd eq 4's gains and
+// the network file (loaded here, so a bad network stops the profile like any bad key). The
+// network file's own problems name that file; they are returned in `network_problems`.
+void read_joint_feedback(TableReader& root, const fs::path& profile_file,
+                         const std::vector<Muscle>& muscles, std::optional<JointFeedback>& out,
+                         std::vector<ConfigProblem>& network_problems) {
+  const toml::table* t = root.table("joint_feedback", Need::optional);
+  if (t == nullptr) return;
+  TableReader r(*t, "joint_feedback", root.problems(), {"law", "network", "kp", "kd"});
+  JointFeedback jf;
+  const auto law = r.string("law", Need::required);
+  if (!law) return;
+  if (*law == "ann_pd") {
+    jf.law = JointLaw::ann_pd;
+  } else if (*law == "pd_gravity") {
+    jf.law = JointLaw::pd_gravity;
+  } else {
+    r.problem("law", "\"" + *law + "\"", "must be \"ann_pd\" or \"pd_gravity\"");
+    return;
+  }
+  if (jf.law == JointLaw::pd_gravity) {
+    // Seed 002's PD + gravity compensation has its own gains (N m/rad, §IV.A); eq 4's unitless
+    // 0-20 gains and a network mean nothing to it, so writing them is a mistake to report.
+    for (const char* key : {"network", "kp", "kd"}) {
+      if (r.has(key)) {
+        r.problem(key, render(*r.node(key)), "used by law = \"ann_pd\" only, not \"pd_gravity\"");
+      }
+    }
+    out = std::move(jf);
+    return;
+  }
+  for (auto [key, gains] : {std::pair{"kp", &jf.kp}, std::pair{"kd", &jf.kd}}) {
+    const toml::array* a = r.array(key, Need::required);
+    if (a == nullptr) continue;
+    if (a->size() != kJointCount) {
+      r.problem(key, render(*a),
+                "must hold 9 gains, one per feedback DOF in seed 000's order (trunk pitch, r/l "
+                "ankle PF, r/l knee FE, r/l hip FE, r/l hip AbAd), not " + std::to_string(a->size()));
+      continue;
+    }
+    for (std::size_t k = 0; k < kJointCount; ++k) {
+      const toml::node& e = *a->get(k);
+      const std::string at = std::string(key) + "[" + std::to_string(k) + "]";
+      std::optional<double> v;
+      if (const auto* i = e.as_integer()) v = static_cast<double>(i->get());
+      if (const auto* f = e.as_floating_point()) v = f->get();
+      if (!v || !std::isfinite(*v) || *v < 0.0 || *v > kAnnPdGainMax) {
+        r.problem(at, render(e), "must be a number in [0, 20] (seed 000 §II.H's gain bounds)");
+        continue;
+      }
+      (*gains)[k] = *v;
+    }
+  }
+  if (auto net = r.string("network", Need::required)) {
+    jf.network = *net;
+    const fs::path path = profile_file.parent_path() / *net;
+    std::error_code ec;
+    if (net->empty() || !fs::is_regular_file(path, ec)) {
+      r.problem("network", "\"" + *net + "\"",
+                "no network file at " + path.string() + " (the path is relative to the profile's directory)");
+    } else {
+      try {
+        jf.network_data = load_joint_network(path, muscles);
+      } catch (const ConfigError& e) {
+        network_problems = e.problems();
+        r.problem("network", "\"" + *net + "\"", "the network file was refused (its problems follow)");
+      }
+    }
+  }
+  out = std::move(jf);
+}
+
 // [provenance]: a record of where a written profile came from. Free keys, any TOML values,
 // kept as TOML text; nothing runs from it.
 void read_provenance(TableReader& root, std::optional<Provenance>& out) {
@@ -353,7 +433,8 @@ Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits
   const toml::table root_table = parse_or_throw(file, problems);
   TableReader root(root_table, "", problems,
                    {"subject", "control", "gains", "pulls", "base_of_support", "posture", "muscle",
-                    "force_plates", "limits", "upper_extremity", "joint_sensors", "provenance"});
+                    "force_plates", "limits", "upper_extremity", "joint_sensors", "joint_feedback",
+                    "provenance"});
   Profile p;
   p.source_file = file.string();
   p.limits = limits;
@@ -374,7 +455,20 @@ Profile load_profile(const std::filesystem::path& file, const SiteLimits& limits
     if (muscles->empty()) problems.add("muscle", "[]", "a profile needs at least one [[muscle]]");
     read_muscles(*muscles, p.limits, bounds, problems, p.muscles);
   }
+  std::vector<ConfigProblem> network_problems;
+  detail::read_joint_feedback(root, file, p.muscles, p.joint_feedback, network_problems);
   check_ramps_against_slew(root, p);
+  if (!network_problems.empty()) {
+    // One ConfigError with the profile's problems and then the network file's.
+    std::vector<ConfigProblem> all;
+    try {
+      problems.throw_if_any();
+    } catch (const ConfigError& e) {
+      all = e.problems();
+    }
+    all.insert(all.end(), network_problems.begin(), network_problems.end());
+    throw ConfigError(std::move(all));
+  }
   problems.throw_if_any();
   return p;
 }

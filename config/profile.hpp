@@ -1,12 +1,15 @@
 #pragma once
 // A subject profile and the site limits, as loaded and validated from TOML. Plain data: the
 // pure core (control/, states/, safety/) reads these and never sees TOML.
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/sensors.hpp"
 
 namespace stance::config {
 
@@ -66,6 +69,57 @@ struct UpperExtremityModel {
 // configuration: the keys are free and nothing reads them to run; check-config prints them.
 struct Provenance {
   std::vector<std::pair<std::string, std::string>> entries;  // key, value rendered as TOML
+};
+
+// Seed 000's (000_cc065218b069bf0a.txt) static three-layer network as a network file holds it
+// (config/joint_network_file.hpp has the format and the checksum): plain data that
+// control/feedforward_network.hpp runs. Inputs are eq 4's PD sums for the 9 feedback DOF in
+// core/sensors.hpp's Joint order (rad); outputs are muscle excitations (0-1), one per muscle.
+struct JointNetworkOutput {
+  std::string muscle;  // a [[muscle]] name of the profile
+  int channel = 0;     // that muscle's stimulator channel, checked against the profile
+  bool operator==(const JointNetworkOutput&) const = default;
+};
+
+struct JointNetwork {
+  int format_version = 1;
+  std::size_t inputs = 0, hidden = 0, outputs = 0;
+  // Min-max normalisation to [-1, 1] (seed 000 §II.D), per input and per output; lo < hi.
+  std::vector<double> input_lo, input_hi;
+  std::vector<double> output_lo, output_hi;
+  // Row-major: hidden_weights[h * inputs + i] weighs input i into hidden neuron h;
+  // output_weights[o * hidden + h] weighs hidden neuron h into output o.
+  std::vector<double> hidden_weights, hidden_biases;
+  std::vector<double> output_weights, output_biases;
+  // theta_R, the erect setpoint the network was trained about (seed 000 §II.B), rad.
+  std::array<double, kJointCount> setpoint_rad{};
+  std::vector<JointNetworkOutput> channels;  // one per output, in output order
+  std::string sha256;       // of the numbers above (joint_network_sha256)
+  std::string source_file;  // where it was loaded from
+  bool operator==(const JointNetwork&) const = default;
+};
+
+// Which joint controller `joint` mode runs (issue 14): seed 000's ANN-PD or seed 002's PD with
+// gravity compensation.
+enum class JointLaw { ann_pd, pd_gravity };
+
+inline const char* to_string(JointLaw law) {
+  switch (law) {
+    case JointLaw::ann_pd: return "ann_pd";
+    case JointLaw::pd_gravity: return "pd_gravity";
+  }
+  return "unknown";
+}
+
+// [joint_feedback]: absent = no joint feedback configured.
+struct JointFeedback {
+  JointLaw law = JointLaw::ann_pd;
+  // Seed 000 eq 4's gains per DOF in Joint order: kp unitless, kd in s; 0-20 (§II.H).
+  // Used by ann_pd only.
+  std::array<double, kJointCount> kp{}, kd{};
+  std::string network;           // as written, relative to the profile's directory (ann_pd)
+  std::optional<JointNetwork> network_data;  // loaded and checked at profile load (ann_pd)
+  bool operator==(const JointFeedback&) const = default;
 };
 
 struct PidGains {
@@ -142,6 +196,7 @@ struct Profile {
   ForcePlatePlacement plates;
   UpperExtremityModel upper_extremity;
   JointSensorModel joint_sensors;
+  std::optional<JointFeedback> joint_feedback;  // [joint_feedback]; absent = none configured
   std::optional<Provenance> provenance;
   SiteLimits limits;  // the site limits, narrowed where the profile's [limits] says so
   std::string source_file;
