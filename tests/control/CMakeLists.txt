@@ -5,3 +5,10 @@ stance_add_test(test_control
   LABELS unit)
 # Its own binary: it replaces the global operator new to count allocations.
 stance_add_test(test_control_alloc SOURCES test_control_alloc.cpp LIBS stance_control LABELS unit)
+
+# Seed 000's ANN-PD pieces: eq 4, the static network, and their allocation-free tick path.
+stance_add_test(test_ann_pd
+  SOURCES test_ann_pd_inputs.cpp test_feedforward_network.cpp
+  LIBS stance_control
+  LABELS unit)
+stance_add_test(test_network_alloc SOURCES test_network_alloc.cpp LIBS stance_control LABELS unit)
