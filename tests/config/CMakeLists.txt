@@ -13,3 +13,10 @@ stance_add_test(test_seed000_config
   SOURCES test_seed000_profile.cpp test_perturbation_set.cpp
   LIBS stance_config
   LABELS unit)
+
+# Seed 000's ANN-PD configuration (issue 14): the network file (config/joint_network_file.hpp)
+# and the [joint_feedback] profile keys.
+stance_add_test(test_joint_network_config
+  SOURCES test_joint_network_file.cpp test_joint_feedback_keys.cpp
+  LIBS stance_config stance_sha256
+  LABELS unit)
