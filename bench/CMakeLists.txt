@@ -35,3 +35,7 @@ if(TARGET stance_design_mpi)
   add_executable(bench_mpi bench_mpi.cpp)
   target_link_libraries(bench_mpi PRIVATE stance_design_mpi benchmark::benchmark stance_warnings)
 endif()
+
+# Seed 000's ANN-PD tick: eq 4 + the 9-22-16 network's forward pass (issue 14: < 20 us).
+add_executable(bench_joint_network bench_joint_network.cpp)
+target_link_libraries(bench_joint_network PRIVATE stance_control benchmark::benchmark stance_warnings)
