@@ -104,6 +104,8 @@ TEST(JointFeedbackKeys, RefusalsNameTheKey) {
                          "joint_feedback.kp[0]", "-1", "[0, 20]"));
   EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "\"ann_pd\"", "\"ann-pd\"")),
                          "joint_feedback.law", "ann-pd", "must be \"ann_pd\" or \"pd_gravity\""));
+  EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "law = \"ann_pd\"\n", "")),
+                         "joint_feedback.law", "(missing)", "required key is missing"));
   EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "T1_net.toml", "T2_net.toml")),
                          "joint_feedback.network", "networks/T2_net.toml",
                          "no network file at " + (t.dir.root() / "subjects" / "networks" / "T2_net.toml").string()));
