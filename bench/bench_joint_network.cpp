@@ -64,7 +64,8 @@ void BM_Forward(benchmark::State& state) {
   JointVector in{};
   long tick = 0;
   for (auto _ : state) {
-    for (std::size_t i = 0; i < kJointCount; ++i) in[i] = 0.3 * std::sin(0.01 * static_cast<double>(tick) + static_cast<double>(i));
+    for (std::size_t i = 0; i < kJointCount; ++i)
+      in[i] = 0.3 * std::sin(0.01 * static_cast<double>(tick) + static_cast<double>(i));
     ++tick;
     benchmark::DoNotOptimize(net.forward(in).data());
   }

@@ -2,6 +2,7 @@
 add_library(stance_config STATIC
   describe.cpp
   joint_network_file.cpp
+  joint_network_file_write.cpp
   limits.cpp
   load.cpp
   load_profile.cpp

@@ -347,7 +347,8 @@ void read_joint_feedback(TableReader& root, const fs::path& profile_file,
     if (a->size() != kJointCount) {
       r.problem(key, render(*a),
                 "must hold 9 gains, one per feedback DOF in seed 000's order (trunk pitch, r/l "
-                "ankle PF, r/l knee FE, r/l hip FE, r/l hip AbAd), not " + std::to_string(a->size()));
+                "ankle PF, r/l knee FE, r/l hip FE, r/l hip AbAd), not " +
+                    std::to_string(a->size()));
       continue;
     }
     for (std::size_t k = 0; k < kJointCount; ++k) {
@@ -369,13 +370,15 @@ void read_joint_feedback(TableReader& root, const fs::path& profile_file,
     std::error_code ec;
     if (net->empty() || !fs::is_regular_file(path, ec)) {
       r.problem("network", "\"" + *net + "\"",
-                "no network file at " + path.string() + " (the path is relative to the profile's directory)");
+                "no network file at " + path.string() +
+                    " (the path is relative to the profile's directory)");
     } else {
       try {
         jf.network_data = load_joint_network(path, muscles);
       } catch (const ConfigError& e) {
         network_problems = e.problems();
-        r.problem("network", "\"" + *net + "\"", "the network file was refused (its problems follow)");
+        r.problem("network", "\"" + *net + "\"",
+                  "the network file was refused (its problems follow)");
       }
     }
   }

@@ -82,20 +82,20 @@ FeedforwardNetwork::FeedforwardNetwork(FeedforwardLayers layers, MinMaxMap input
          std::to_string(l.hidden_biases.size()) + " hidden biases");
   }
   if (l.output_weights.cols() != h) {
-    fail("output weights are " + size_text(m, l.output_weights.cols()) + " but the hidden layer has " +
-         std::to_string(h) + " neurons");
+    fail("output weights are " + size_text(m, l.output_weights.cols()) +
+         " but the hidden layer has " + std::to_string(h) + " neurons");
   }
   if (l.output_biases.size() != m) {
     fail("output weights are " + size_text(m, h) + " but there are " +
          std::to_string(l.output_biases.size()) + " output biases");
   }
   if (static_cast<Eigen::Index>(input_map_.size()) != n) {
-    fail("the input normalisation has " + std::to_string(input_map_.size()) + " elements, the network " +
-         std::to_string(n) + " inputs");
+    fail("the input normalisation has " + std::to_string(input_map_.size()) +
+         " elements, the network " + std::to_string(n) + " inputs");
   }
   if (static_cast<Eigen::Index>(output_map_.size()) != m) {
-    fail("the output normalisation has " + std::to_string(output_map_.size()) + " elements, the network " +
-         std::to_string(m) + " outputs");
+    fail("the output normalisation has " + std::to_string(output_map_.size()) +
+         " elements, the network " + std::to_string(m) + " outputs");
   }
   require_finite(l.hidden_weights, "hidden weights");
   require_finite(l.hidden_biases, "hidden biases");
@@ -114,9 +114,9 @@ FeedforwardNetwork FeedforwardNetwork::from_config(const config::JointNetwork& n
       vector_of(net.hidden_biases),
       from_row_major(net.output_weights, net.outputs, net.hidden, "output_layer.weights"),
       vector_of(net.output_biases)};
-  return FeedforwardNetwork(std::move(layers),
-                            MinMaxMap(vector_of(net.input_lo), vector_of(net.input_hi), "input"),
-                            MinMaxMap(vector_of(net.output_lo), vector_of(net.output_hi), "output"));
+  return FeedforwardNetwork(
+      std::move(layers), MinMaxMap(vector_of(net.input_lo), vector_of(net.input_hi), "input"),
+      MinMaxMap(vector_of(net.output_lo), vector_of(net.output_hi), "output"));
 }
 
 const Eigen::VectorXd& FeedforwardNetwork::forward(std::span<const double> input) {

@@ -9,10 +9,9 @@
 //   y   = clamp(from_unit(y_n), 0, 1)     (output map, then excitation bounds)
 // Sizes come from the weights: 9-22-16 for seed 000 (588 parameters, as §IV says), any n-h-m.
 // Pure; forward() allocates nothing, so the control tick may call it.
+#include <Eigen/Core>
 #include <cstddef>
 #include <span>
-
-#include <Eigen/Core>
 
 #include "config/profile.hpp"
 

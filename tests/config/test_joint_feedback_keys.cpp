@@ -49,13 +49,13 @@ struct Tree {
     network = dir.root() / "subjects" / "networks" / "T1_net.toml";
     write_joint_network(net, network);
   }
-  Profile load(const std::string& text) { return load_profile(dir.write("subjects/T1.toml", text), limits); }
+  Profile load(const std::string& text) {
+    return load_profile(dir.write("subjects/T1.toml", text), limits);
+  }
   std::vector<ConfigProblem> problems(const std::string& text) {
     try {
       load(text);
-    } catch (const ConfigError& e) {
-      return e.problems();
-    }
+    } catch (const ConfigError& e) { return e.problems(); }
     ADD_FAILURE() << "the profile loaded, but it should have been refused";
     return {};
   }
@@ -77,7 +77,8 @@ TEST(JointFeedbackKeys, AnnPdLoadsTheGainsAndTheNetworkRelativeToTheProfile) {
   EXPECT_EQ(jf.kd[8], 20.0);
   EXPECT_EQ(jf.network, "networks/T1_net.toml");
   ASSERT_TRUE(jf.network_data.has_value());
-  EXPECT_EQ(jf.network_data->source_file, (t.dir.root() / "subjects" / "networks" / "T1_net.toml").string());
+  EXPECT_EQ(jf.network_data->source_file,
+            (t.dir.root() / "subjects" / "networks" / "T1_net.toml").string());
   JointNetwork expected = small_network();
   expected.sha256 = joint_network_sha256(expected);
   expected.source_file = jf.network_data->source_file;
@@ -90,8 +91,10 @@ TEST(JointFeedbackKeys, PdGravityNeedsNoNetworkAndRefusesAnnPdKeys) {
   ASSERT_TRUE(p.joint_feedback.has_value());
   EXPECT_EQ(p.joint_feedback->law, JointLaw::pd_gravity);
   EXPECT_FALSE(p.joint_feedback->network_data.has_value());
-  EXPECT_TRUE(HasProblem(t.problems(kValidProfile + "[joint_feedback]\nlaw = \"pd_gravity\"\nkp = [1, 1, 1, 1, 1, 1, 1, 1, 1]\n"),
-                         "joint_feedback.kp", "[1, 1", "used by law = \"ann_pd\" only"));
+  EXPECT_TRUE(HasProblem(
+      t.problems(kValidProfile +
+                 "[joint_feedback]\nlaw = \"pd_gravity\"\nkp = [1, 1, 1, 1, 1, 1, 1, 1, 1]\n"),
+      "joint_feedback.kp", "[1, 1", "used by law = \"ann_pd\" only"));
 }
 
 TEST(JointFeedbackKeys, RefusalsNameTheKey) {
@@ -100,18 +103,22 @@ TEST(JointFeedbackKeys, RefusalsNameTheKey) {
                          "joint_feedback.kp", "[2.22", "must hold 9 gains"));
   EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "1.71, 20]", "1.71, 20.5]")),
                          "joint_feedback.kd[8]", "20.5", "[0, 20]"));
-  EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "kp = [1.0, ", "kp = [-1.0, ")),
-                         "joint_feedback.kp[0]", "-1", "[0, 20]"));
+  EXPECT_TRUE(
+      HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "kp = [1.0, ", "kp = [-1.0, ")),
+                 "joint_feedback.kp[0]", "-1", "[0, 20]"));
   EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "\"ann_pd\"", "\"ann-pd\"")),
                          "joint_feedback.law", "ann-pd", "must be \"ann_pd\" or \"pd_gravity\""));
   EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "law = \"ann_pd\"\n", "")),
                          "joint_feedback.law", "(missing)", "required key is missing"));
-  EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "T1_net.toml", "T2_net.toml")),
-                         "joint_feedback.network", "networks/T2_net.toml",
-                         "no network file at " + (t.dir.root() / "subjects" / "networks" / "T2_net.toml").string()));
-  EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "network = \"networks/T1_net.toml\"\n", "")),
-                         "joint_feedback.network", "(missing)", "required key is missing"));
-  EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "law = \"ann_pd\"\n", "law = \"ann_pd\"\ngain = 1\n")),
+  EXPECT_TRUE(HasProblem(
+      t.problems(kValidProfile + replaced(kAnnPd, "T1_net.toml", "T2_net.toml")),
+      "joint_feedback.network", "networks/T2_net.toml",
+      "no network file at " + (t.dir.root() / "subjects" / "networks" / "T2_net.toml").string()));
+  EXPECT_TRUE(HasProblem(
+      t.problems(kValidProfile + replaced(kAnnPd, "network = \"networks/T1_net.toml\"\n", "")),
+      "joint_feedback.network", "(missing)", "required key is missing"));
+  EXPECT_TRUE(HasProblem(t.problems(kValidProfile + replaced(kAnnPd, "law = \"ann_pd\"\n",
+                                                             "law = \"ann_pd\"\ngain = 1\n")),
                          "joint_feedback.gain", "1", "unknown key"));
 }
 
@@ -120,12 +127,11 @@ TEST(JointFeedbackKeys, ANetworkThatDoesNotFitTheProfileStopsItNamingBothFiles) 
   net.channels[1] = {"l_ta", 4};  // not a muscle of kValidProfile
   Tree t(net);
   const auto problems = t.problems(kValidProfile + kAnnPd);
-  EXPECT_TRUE(HasProblem(problems, "joint_feedback.network", "networks/T1_net.toml", "network file was refused"));
+  EXPECT_TRUE(HasProblem(problems, "joint_feedback.network", "networks/T1_net.toml",
+                         "network file was refused"));
   EXPECT_TRUE(HasProblem(problems, "output[1].muscle", "l_ta", "no [[muscle]] of that name"));
   for (const ConfigProblem& p : problems) {
-    if (p.key == "output[1].muscle") {
-      EXPECT_EQ(p.file, t.network.string());
-    }
+    if (p.key == "output[1].muscle") { EXPECT_EQ(p.file, t.network.string()); }
     if (p.key == "joint_feedback.network") {
       EXPECT_EQ(p.file, (t.dir.root() / "subjects" / "T1.toml").string());
     }

@@ -66,7 +66,8 @@ Profile load_valid_profile(const TempConfig& dir) {
 }
 
 // Loads `text` as a network file against kValidProfile's muscles; returns the problems.
-std::vector<ConfigProblem> problems_loading_network(const std::string& text, fs::path* where = nullptr) {
+std::vector<ConfigProblem> problems_loading_network(const std::string& text,
+                                                    fs::path* where = nullptr) {
   TempConfig dir("_net");
   const Profile profile = load_valid_profile(dir);
   const fs::path file = dir.write("subjects/net.toml", text);
@@ -97,7 +98,8 @@ TEST(JointNetworkFile, ChecksumIsSha256OfTheDocumentedText) {
       text += buf;
     }
   };
-  for (const auto* v : {&n.input_lo, &n.input_hi, &n.output_lo, &n.output_hi}) add(v->data(), v->size());
+  for (const auto* v : {&n.input_lo, &n.input_hi, &n.output_lo, &n.output_hi})
+    add(v->data(), v->size());
   add(n.setpoint_rad.data(), n.setpoint_rad.size());
   for (const auto* v : {&n.hidden_weights, &n.hidden_biases, &n.output_weights, &n.output_biases}) {
     add(v->data(), v->size());
@@ -166,10 +168,12 @@ TEST(JointNetworkFile, AWrongShapeIsRefused) {
                          "shape.inputs", "8", "must be 9"));
   EXPECT_TRUE(HasProblem(problems_loading_network(replaced(text, "outputs = 2", "outputs = 3")),
                          "output", "2 [[output]] tables", "one [[output]] per network output"));
-  EXPECT_TRUE(HasProblem(problems_loading_network(replaced(text, "biases = [-0.25, ", "biases = [")),
-                         "output_layer.biases", "", "must hold 2 numbers"));
-  EXPECT_TRUE(HasProblem(problems_loading_network(replaced(text, "format_version = 1", "format_version = 2")),
-                         "format_version", "2", "reads network format version 1"));
+  EXPECT_TRUE(
+      HasProblem(problems_loading_network(replaced(text, "biases = [-0.25, ", "biases = [")),
+                 "output_layer.biases", "", "must hold 2 numbers"));
+  EXPECT_TRUE(HasProblem(
+      problems_loading_network(replaced(text, "format_version = 1", "format_version = 2")),
+      "format_version", "2", "reads network format version 1"));
   EXPECT_TRUE(HasProblem(problems_loading_network(replaced(text, "hidden_activation = \"tanh\"",
                                                            "hidden_activation = \"logsig\"")),
                          "hidden_activation", "logsig", "must be \"tanh\""));
@@ -187,8 +191,9 @@ TEST(JointNetworkFile, ABadNormalisationIsRefused) {
 
 TEST(JointNetworkFile, ABadChannelIsRefused) {
   const std::string text = written_text(awkward_network());
-  EXPECT_TRUE(HasProblem(problems_loading_network(replaced(text, "\"l_am\"", "\"r_xx\"")),
-                         "output[1].muscle", "r_xx", "no [[muscle]] of that name in the profile (its muscles: r_gs, l_gx, l_am)"));
+  EXPECT_TRUE(HasProblem(
+      problems_loading_network(replaced(text, "\"l_am\"", "\"r_xx\"")), "output[1].muscle", "r_xx",
+      "no [[muscle]] of that name in the profile (its muscles: r_gs, l_gx, l_am)"));
   EXPECT_TRUE(HasProblem(problems_loading_network(replaced(text, "\"l_am\"", "\"r_gs\"")),
                          "output[1].muscle", "r_gs", "already driven by an earlier output"));
   EXPECT_TRUE(HasProblem(problems_loading_network(replaced(text, "channel = 13", "channel = 12")),

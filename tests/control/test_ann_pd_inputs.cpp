@@ -8,6 +8,7 @@ namespace stance::control {
 namespace {
 
 TEST(AnnPdInputs, EqFourAgainstHandNumbers) {
+  // clang-format off
   // Binary-exact numbers, so every expected value below is exact.
   JointSample s;
   const JointVector setpoint{0.0, 0.05, 0.05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -27,6 +28,7 @@ TEST(AnnPdInputs, EqFourAgainstHandNumbers) {
       0.5 * (0.0 - 0.75)     + 4.0 * -0.125,   // l hip FE: -0.375 - 0.5 = -0.875
       3.0 * (0.0 + 0.5)      + 1.5 * -1.0,     // r hip AbAd: 1.5 - 1.5 = 0
       16.0 * (0.0 - 0.0625)  + 2.0 * 0.25};    // l hip AbAd: -1 + 0.5 = -0.5
+  // clang-format on
   const JointVector in = ann_pd_inputs(s, setpoint, g);
   EXPECT_DOUBLE_EQ(in[0], -1.0);
   EXPECT_DOUBLE_EQ(in[1], 0.575);
@@ -55,9 +57,7 @@ TEST(AnnPdInputs, ErrorIsSetpointMinusMeasuredAndMotionAwayIsOpposed) {
   const JointVector in = ann_pd_inputs(s, setpoint, g);
   EXPECT_NEAR(in[static_cast<std::size_t>(Joint::r_ankle_pf)], -0.3, 1e-15);
   for (std::size_t i = 0; i < kJointCount; ++i) {
-    if (i != static_cast<std::size_t>(Joint::r_ankle_pf)) {
-      EXPECT_EQ(in[i], 0.0) << "DOF " << i;
-    }
+    if (i != static_cast<std::size_t>(Joint::r_ankle_pf)) { EXPECT_EQ(in[i], 0.0) << "DOF " << i; }
   }
 }
 

@@ -28,7 +28,8 @@ FeedforwardNetwork example_2_3_2() {
   l.output_weights << 1, 1, 5, -1, 0.5, 3;
   l.output_biases.resize(2);
   l.output_biases << -1.0, -0.3;
-  return FeedforwardNetwork(std::move(l), MinMaxMap(Eigen::Vector2d(0, 2), Eigen::Vector2d(2, 6), "input"),
+  return FeedforwardNetwork(std::move(l),
+                            MinMaxMap(Eigen::Vector2d(0, 2), Eigen::Vector2d(2, 6), "input"),
                             MinMaxMap(Eigen::Vector2d(0, 0.2), Eigen::Vector2d(1, 0.6), "output"));
 }
 
@@ -56,7 +57,7 @@ TEST(FeedforwardNetwork, ExcitationsAreClampedToZeroOne) {
   {
     const double h0 = std::tanh(1.0 + std::log(2.0)), h1 = std::tanh(std::log(3.0) - 3.0),
                  h2 = std::tanh(2.0);
-    const double raw0 = 0.0 + (h0 + h1 + 5 * h2 - 1.0 + 1.0) * 0.5;  // 2.399...: above 1
+    const double raw0 = 0.0 + (h0 + h1 + 5 * h2 - 1.0 + 1.0) * 0.5;         // 2.399...: above 1
     const double raw1 = 0.2 + (-h0 + 0.5 * h1 + 3 * h2 - 0.3 + 1.0) * 0.2;  // 0.636: inside
     const Eigen::VectorXd& y = net.forward(std::vector<double>{2.0, 6.0});
     EXPECT_NEAR(net.unclamped_output()[0], raw0, 1e-13);
@@ -107,10 +108,14 @@ TEST(MinMaxMap, MapsLoHiOntoMinusOneOneAndRoundTrips) {
 }
 
 TEST(MinMaxMap, RefusesLoNotBelowHiAndNonFinite) {
-  EXPECT_THROW(MinMaxMap(Eigen::Vector2d(0, 1), Eigen::Vector2d(1, 1), "input"), std::invalid_argument);
-  EXPECT_THROW(MinMaxMap(Eigen::Vector2d(0, 2), Eigen::Vector2d(1, 1), "input"), std::invalid_argument);
-  EXPECT_THROW(MinMaxMap(Eigen::Vector2d(0, NAN), Eigen::Vector2d(1, 1), "input"), std::invalid_argument);
-  EXPECT_THROW(MinMaxMap(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(3), "input"), std::invalid_argument);
+  EXPECT_THROW(MinMaxMap(Eigen::Vector2d(0, 1), Eigen::Vector2d(1, 1), "input"),
+               std::invalid_argument);
+  EXPECT_THROW(MinMaxMap(Eigen::Vector2d(0, 2), Eigen::Vector2d(1, 1), "input"),
+               std::invalid_argument);
+  EXPECT_THROW(MinMaxMap(Eigen::Vector2d(0, NAN), Eigen::Vector2d(1, 1), "input"),
+               std::invalid_argument);
+  EXPECT_THROW(MinMaxMap(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(3), "input"),
+               std::invalid_argument);
 }
 
 TEST(FeedforwardNetwork, FlatParametersAreInTheDocumentedOrderAndRoundTrip) {
@@ -118,8 +123,9 @@ TEST(FeedforwardNetwork, FlatParametersAreInTheDocumentedOrderAndRoundTrip) {
   ASSERT_EQ(net.parameter_count(), 3u * (2 + 1) + 2u * (3 + 1));
   const Eigen::VectorXd p = net.parameters();
   // W1 row by row, b1, W2 row by row, b2.
-  const double expected[] = {2, 0, 0, -2, 1, 1, std::log(2.0) - 1.0, std::log(3.0) - 1.0, 0,
-                             1, 1, 5, -1, 0.5, 3, -1.0, -0.3};
+  const double expected[] = {
+      2, 0,  0,   -2, 1,    1,   std::log(2.0) - 1.0, std::log(3.0) - 1.0, 0, 1, 1,
+      5, -1, 0.5, 3,  -1.0, -0.3};
   ASSERT_EQ(p.size(), 17);
   for (int k = 0; k < 17; ++k) EXPECT_EQ(p[k], expected[k]) << "parameter " << k;
 
@@ -147,9 +153,11 @@ config::JointNetwork seed000_shaped(std::size_t n, std::size_t h, std::size_t m)
   c.input_hi.assign(n, 0.5);
   c.output_lo.assign(m, 0.0);
   c.output_hi.assign(m, 1.0);
-  for (std::size_t k = 0; k < h * n; ++k) c.hidden_weights.push_back(0.01 * static_cast<double>(k % 17) - 0.08);
+  for (std::size_t k = 0; k < h * n; ++k)
+    c.hidden_weights.push_back(0.01 * static_cast<double>(k % 17) - 0.08);
   c.hidden_biases.assign(h, 0.1);
-  for (std::size_t k = 0; k < m * h; ++k) c.output_weights.push_back(0.02 * static_cast<double>(k % 13) - 0.12);
+  for (std::size_t k = 0; k < m * h; ++k)
+    c.output_weights.push_back(0.02 * static_cast<double>(k % 13) - 0.12);
   c.output_biases.assign(m, -0.2);
   return c;
 }
@@ -184,9 +192,7 @@ TEST(FeedforwardNetwork, InconsistentLayersAreRefusedNamingTheMismatch) {
   auto message_of = [](config::JointNetwork c) -> std::string {
     try {
       FeedforwardNetwork::from_config(c);
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
+    } catch (const std::invalid_argument& e) { return e.what(); }
     return "(accepted)";
   };
   config::JointNetwork c = seed000_shaped(9, 22, 16);
