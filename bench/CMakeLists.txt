@@ -22,6 +22,11 @@ add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE stance_subjects stance_sim_mujoco stance_sim stance_config benchmark::benchmark stance_warnings)
 target_compile_definitions(bench_sim PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The longest 10 ms control tick of a sit-to-stand on each rung (rung 2's rise settles a copy).
+add_executable(bench_rise_tick bench_rise_tick.cpp)
+target_link_libraries(bench_rise_tick PRIVATE stance_subjects stance_sim_mujoco stance_sim stance_config benchmark::benchmark stance_warnings)
+target_compile_definitions(bench_rise_tick PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # stance-design tune: one evaluation of cop_S1's full set, and evaluations/s with 1 and 2 threads.
 if(TARGET stance_design)
   add_executable(bench_design bench_design.cpp)

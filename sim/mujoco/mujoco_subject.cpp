@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -68,10 +69,13 @@ constexpr double kReferenceLeanS = 2.0;
 // (sim/world_posture.cpp).
 constexpr double kComMarginM = 0.050;
 
-// The release posture's settle: how long a copy stands before the rise ends there, and how
-// often it is redone while the stimulation ramps (as rung 1 re-solves its posture).
+// The release posture's settle: how long a copy stands before the rise may end in its posture,
+// and how many of its physics steps it takes per physics step of the rise. At 4 a settle
+// completes in 0.5 s of the rise and the next one starts from the stimulation then, so the
+// posture follows the ramping stimulation (as rung 1 re-solves its posture) while a 10 ms tick
+// advances the copy by 40 steps, not 2000 at once.
 constexpr double kReleaseSettleS = 2.0;
-constexpr double kResettleEveryS = 0.5;
+constexpr std::int64_t kSettlePace = 4;
 
 // Steps the welds get to take the load at release (50 ms at 1 kHz: the welds' time constant is
 // 2 ms).
@@ -163,7 +167,10 @@ MujocoSubject::MujocoSubject(const config::Profile& profile, const SimOptions& o
 MujocoSubject::~MujocoSubject() = default;
 
 std::unique_ptr<MujocoSubject> MujocoSubject::snapshot() const {
-  return std::unique_ptr<MujocoSubject>(new MujocoSubject(*this));
+  std::unique_ptr<MujocoSubject> copy(new MujocoSubject(*this));
+  // A settle in progress is this subject's own: the copy continues one of its own.
+  if (settling_) copy->settling_ = settling_->snapshot();
+  return copy;
 }
 
 double MujocoSubject::hinge_angle(Hinge h) const { return engine_.data->qpos[qpos_adr_[h_(h)]]; }
@@ -210,23 +217,52 @@ void MujocoSubject::begin_rise(Nanos now, Nanos duration) {
   transfer_start_ = physics_time_;
   transfer_duration_ = duration;
   phase_ = SubjectPhase::rising;
-  settle_release();
+  // Nothing has settled yet: the rise aims at the reference posture until the first settle
+  // completes, 0.5 s into the rise, while the blend has barely left the chair (7 % of the way
+  // in a 3 s rise).
+  settled_.reset();
+  start_settle();
   update_truth();
 }
 
-void MujocoSubject::settle_release() {
+void MujocoSubject::start_settle() {
   // The posture this stimulation holds, found by letting a copy of the subject stand from the
   // reference posture for kReleaseSettleS with the muscles as they are now (rung 1 solves it
   // statically, sim/world_posture.cpp). The rise ends there and the dynamics are released
   // from it with the arms already carrying their steady load, as a subject rises into the
-  // posture the stimulation gives and takes up the walker on the way.
-  auto copy = snapshot();
+  // posture the stimulation gives and takes up the walker on the way. The copy is advanced
+  // by advance_settle(), a few of its steps per step of the rise: its result depends on
+  // physics steps only, never on how the caller slices time into advance_to calls.
+  settling_.reset();
+  std::shared_ptr<MujocoSubject> copy = snapshot();
   copy->settled_.reset();
+  copy->engine_steps_ = 0;
   copy->release_from_reference();
-  copy->advance_to(copy->now_ + from_seconds(kReleaseSettleS));
-  settled_ = copy->phase_ == SubjectPhase::standing ? std::shared_ptr<const MujocoSubject>(std::move(copy))
-                                                     : nullptr;
-  settled_at_ = physics_time_;
+  engine_steps_ += copy->engine_steps_;
+  settle_steps_left_ = (from_seconds(kReleaseSettleS) + dt_ns_ - 1) / dt_ns_;
+  settling_ = std::move(copy);
+}
+
+void MujocoSubject::advance_settle(Nanos t) {
+  if (settling_) {
+    const std::int64_t n = std::min(kSettlePace, settle_steps_left_);
+    const std::uint64_t before = settling_->engine_steps_;
+    settling_->advance_to(settling_->physics_time_ + n * dt_ns_);
+    engine_steps_ += settling_->engine_steps_ - before;
+    settle_steps_left_ -= n;
+    if (settle_steps_left_ == 0) {
+      // A settle that fell leaves no posture to end in (release() then starts from the
+      // reference posture, and the subject falls as the copy did).
+      if (settling_->phase_ == SubjectPhase::standing) {
+        settled_ = std::move(settling_);
+      } else {
+        settled_.reset();
+      }
+      settling_.reset();
+    }
+  }
+  // The next settle starts from the stimulation now, unless the rise ends at this step.
+  if (!settling_ && t < transfer_start_ + transfer_duration_) start_settle();
 }
 
 void MujocoSubject::begin_sit(Nanos now, Nanos duration) {
@@ -237,6 +273,8 @@ void MujocoSubject::begin_sit(Nanos now, Nanos duration) {
   transfer_start_ = physics_time_;
   transfer_duration_ = duration;
   phase_ = SubjectPhase::lowering;
+  settling_.reset();  // a rise given up: nothing to settle
+  settled_.reset();
   update_truth();
 }
 
@@ -256,9 +294,7 @@ void MujocoSubject::step_transfer(Nanos t) {
   const double s = std::min(
       1.0, static_cast<double>(t - transfer_start_) / static_cast<double>(transfer_duration_));
   const double smooth = s * s * (3.0 - 2.0 * s);  // starts and ends at rest, as rung 1
-  if (phase_ == SubjectPhase::rising && t - settled_at_ >= from_seconds(kResettleEveryS)) {
-    settle_release();  // the stimulation ramps during the rise: aim for what it holds now
-  }
+  if (phase_ == SubjectPhase::rising) advance_settle(t);
   const StaticPose end = phase_ == SubjectPhase::lowering ? canonical_pose(0.0)
                          : settled_                       ? settled_->dynamic_pose()
                                                           : canonical_pose(1.0);
@@ -276,8 +312,11 @@ void MujocoSubject::step_transfer(Nanos t) {
 }
 
 void MujocoSubject::release() {
+  settling_.reset();  // a settle still in progress (a rise not a multiple of 0.5 s) is too late
   if (!settled_) {
-    release_from_reference();  // the settle fell: so will the subject, from the start
+    // The last settle fell (so will the subject, from the start), or the rise was shorter than
+    // one settle (0.5 s) and none completed: the reference posture, the arms unloaded.
+    release_from_reference();
     return;
   }
   // Continue from the settled copy: its body, its arms' state and reference, its plates.
@@ -306,6 +345,7 @@ void MujocoSubject::release_from_reference() {
     for (std::size_t h = 0; h < kHingeCount; ++h) engine_.data->qpos[qpos_adr_[h]] = 0.0;
     for (int v = 0; v < engine_.model->nv; ++v) engine_.data->qvel[v] = 0.0;
   }
+  engine_steps_ += kWeldSettleSteps;
   engine_.data->time = to_seconds(physics_time_);
   mj_forward(engine_.model, engine_.data);
   shoulder_reference_ = shoulders();
@@ -321,6 +361,7 @@ void MujocoSubject::step_standing(Nanos t) {
   mj_step1(engine_.model, engine_.data);
   apply_forces();
   mj_step2(engine_.model, engine_.data);
+  ++engine_steps_;
   if (check_engine(t)) return;
   read_ground();
   update_truth();

@@ -19,13 +19,17 @@
 // 2.2.2 a weld's moment read through sensors or cfrc_ext is twice the truth.
 //
 // Sit-to-stand and stand-to-sit are kinematic, as in rung 1: seated, the plates carry the feet
-// and part of the shanks (20 % of body weight); a rise blends the reported pose to the
-// reference posture over its duration and then releases the dynamics from it at rest. A fall
-// is caught by the harness as in rung 1.
+// and part of the shanks (20 % of body weight); a rise blends the reported pose toward the
+// posture the stimulation holds and then releases the dynamics from it. That posture is found
+// by a copy of the subject standing for kReleaseSettleS with the muscles as they are; the
+// copy is advanced kSettlePace of its steps per physics step of the rise, so the work is
+// spread over the rise's ticks and no advance_to does more than a bounded number of engine
+// steps (engine_steps()). A fall is caught by the harness as in rung 1.
 //
 // Engine trouble (a MuJoCo warning, a state that is no longer finite) freezes the subject in
 // the harness and sets engine_fault(): the simulated sensors then report it as their error.
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -79,6 +83,10 @@ class MujocoSubject final : public Subject {
   ActuatorStatus actuator() override;
   void read_stimulator_status(StimulatorStatus& status) override;
   const std::optional<std::string>& engine_fault() const override { return engine_fault_; }
+  // Engine steps taken since construction by this subject and by the copies its rises settle
+  // (the welds' load-taking steps at a release included): the work advance_to does, counted
+  // in steps so that tests can bound it without timing anything.
+  std::uint64_t engine_steps() const { return engine_steps_; }
   std::string engine_model() const override { return mjcf_; }
   const Truth& truth() const override { return truth_; }
   double walker_force_n() const override;
@@ -127,7 +135,8 @@ class MujocoSubject final : public Subject {
   void fall(Nanos t, std::string reason);
   void release();
   void release_from_reference();
-  void settle_release();
+  void start_settle();
+  void advance_settle(Nanos t);
   void update_truth();
   JointState true_joints() const;  // the 9 sensed DOF now, noise-free, undelayed
   Vec3 com() const;
@@ -175,10 +184,16 @@ class MujocoSubject final : public Subject {
   SubjectPhase phase_ = SubjectPhase::seated;
   Nanos transfer_start_ = 0, transfer_duration_ = 0;
   StaticPose transfer_from_{}, shown_{};
-  // A copy standing in the posture the present stimulation holds (settle_release()); shared,
-  // never modified, so copies of this subject may share it.
+  // The rise's settle (start_settle(), advance_settle()). `settling_`: a copy standing from the
+  // reference posture with the muscles as they were when it started, `settle_steps_left_` of
+  // its physics steps to go; owned by this subject alone (snapshot() copies it deeply).
+  // `settled_`: the last copy that completed standing, the posture the rise ends in; shared,
+  // never modified, so copies of this subject may share it. Null until a settle completes or
+  // when the last one fell.
+  std::shared_ptr<MujocoSubject> settling_;
+  std::int64_t settle_steps_left_ = 0;
   std::shared_ptr<const MujocoSubject> settled_;
-  Nanos settled_at_ = 0;
+  std::uint64_t engine_steps_ = 0;
   Vec3 standing_com_{}, standing_shoulders_{};  // of the reference posture (qpos0)
 
   Vec2 target_mm_{};

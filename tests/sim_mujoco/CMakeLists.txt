@@ -9,6 +9,7 @@ stance_add_test(test_sim_mujoco
     test_mujoco_perturbations.cpp
     test_mujoco_statics.cpp
     test_mujoco_subject.cpp
+    test_rise_settle.cpp
   LIBS stance_subjects stance_sim_mujoco stance_sim stance_safety stance_config mujoco::mujoco
   LABELS unit)
 
