@@ -119,10 +119,18 @@ int main(int argc, char** argv) {
 
   std::string check_file;
   std::string check_limits;
-  CLI::App* check_cmd =
-      cli.add_subcommand("check-config", "Validate a subject profile and print what it loaded");
+  std::optional<sim::SubjectModel> check_model;
+  CLI::App* check_cmd = cli.add_subcommand(
+      "check-config",
+      "Validate a subject profile and print what it loaded; with --model, also that the "
+      "simulated subject builds from it");
   check_cmd->add_option("file", check_file, "Profile name or path")->required();
   check_cmd->add_option("--limits", check_limits, "Site limits file");
+  app::add_model_option(*check_cmd, check_model,
+                        ". Also applies that subject's own checks at load, exit 2 naming the "
+                        "key: 3d refuses subject.height_m outside 1.4-2.1 m and subject.mass_kg "
+                        "giving a body mass index outside 15-40 (its segment scaling's range). "
+                        "Without it, only the loader's checks");
 
   app::ScenarioCommandOptions scenario;
   std::string scenario_record;
@@ -170,7 +178,7 @@ int main(int argc, char** argv) {
       trial.model = trial_model.value_or(sim::SubjectModel::two_plane);
       return app::run_trial_command(trial);
     }
-    if (*check_cmd) return app::check_config(check_file, check_limits);
+    if (*check_cmd) return app::check_config(check_file, check_limits, check_model);
     if (*scenario_cmd) {
       if (!scenario_record.empty()) scenario.record_file = scenario_record;
       scenario.command_line = command_line;

@@ -9,6 +9,11 @@ stance_add_test(test_cli SOURCES test_cli.cpp LIBS stance_app LABELS integration
 add_dependencies(test_cli stance)
 target_compile_definitions(test_cli PRIVATE STANCE_EXE="$<TARGET_FILE:stance>")
 
+# `stance check-config --model`: the chosen rung's own checks at load (issue 13, "Bad input").
+stance_add_test(test_check_config_model SOURCES test_check_config_model.cpp LIBS stance_app LABELS integration)
+add_dependencies(test_check_config_model stance)
+target_compile_definitions(test_check_config_model PRIVATE STANCE_EXE="$<TARGET_FILE:stance>")
+
 # Real pseudo-terminal, real-time pacing: the e-stop key without Enter.
 stance_add_test(test_interactive SOURCES test_interactive.cpp LIBS util LABELS integration)
 add_dependencies(test_interactive stance)
