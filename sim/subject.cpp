@@ -43,6 +43,26 @@ void check_subject_profile(const config::Profile& p) {
   }
 }
 
+void Subject::advance_to(Nanos t) {
+  while (physics_time_ + dt_ns_ <= t) {
+    physics_time_ += dt_ns_;
+    step(physics_time_);
+  }
+  if (t > now_) now_ = t;
+}
+
+void Subject::set_posture_target_mm(Vec2 target_mm) {
+  if (!std::isfinite(target_mm.x) || !std::isfinite(target_mm.y)) {
+    throw std::invalid_argument("simulated subject: posture target must be finite");
+  }
+  target_mm_ = target_mm;
+}
+
+double Subject::walker_force_n() const {
+  return std::sqrt(walker_force_.x * walker_force_.x + walker_force_.y * walker_force_.y +
+                   walker_force_.z * walker_force_.z);
+}
+
 std::string_view to_string(SubjectPhase p) {
   switch (p) {
     case SubjectPhase::seated: return "seated";

@@ -91,10 +91,11 @@ class Subject {
 
   virtual SubjectModel model() const = 0;
 
-  // Integrates at the physics rate up to t (no-op if t <= now()).
-  virtual void advance_to(Nanos t) = 0;
-  virtual Nanos now() const = 0;
-  virtual Nanos physics_step() const = 0;
+  // Integrates at the physics rate up to t (no-op if t <= now()): one step() per physics step
+  // that ends at or before t. One loop for both rungs; what a step does is each rung's own.
+  void advance_to(Nanos t);
+  Nanos now() const { return now_; }
+  Nanos physics_step() const { return dt_ns_; }
 
   // Sit-to-stand over `duration` from `now`; a no-op when already rising or standing. Throws
   // std::invalid_argument for duration <= 0 and std::logic_error after a fall.
@@ -103,8 +104,9 @@ class Subject {
   virtual void begin_sit(Nanos now, Nanos duration) = 0;
 
   // The display's target (blue circle), design frame, mm: the subject's arms follow it.
-  virtual void set_posture_target_mm(Vec2 target_mm) = 0;
-  virtual Vec2 posture_target_mm() const = 0;
+  // Throws std::invalid_argument (and changes nothing) for a target that is not finite.
+  void set_posture_target_mm(Vec2 target_mm);
+  Vec2 posture_target_mm() const { return target_mm_; }
 
   // What the stimulator delivers, effective after the electromechanical delay. Throws
   // std::invalid_argument (and changes nothing) for a channel the profile does not have or a
@@ -138,9 +140,26 @@ class Subject {
   virtual std::string engine_model() const { return {}; }
 
   virtual const Truth& truth() const = 0;
-  virtual double walker_force_n() const = 0;  // magnitude of the walker's resultant
+  double walker_force_n() const;  // magnitude of the walker's resultant
   virtual const config::Profile& profile() const = 0;
   virtual const MuscleBank& muscles() const = 0;
+
+ protected:
+  // The physics step (physics_step_of(options)); a copy continues the same clock.
+  explicit Subject(Nanos physics_step) : dt_ns_(physics_step) {}
+  Subject(const Subject&) = default;
+  Subject& operator=(const Subject&) = delete;
+
+  // One physics step that ends at t (= physics_time_, already advanced), called by advance_to.
+  virtual void step(Nanos t) = 0;
+
+  // What both rungs keep alike, so advance_to, the target and the walker's magnitude have one
+  // implementation.
+  Nanos dt_ns_;              // the physics step
+  Nanos now_ = 0;            // the latest t advance_to was given
+  Nanos physics_time_ = 0;   // the end of the last physics step (<= now_)
+  Vec2 target_mm_{};         // the display's target
+  Vec3 walker_force_{};      // the walker's resultant on the subject now (N)
 };
 
 }  // namespace stance::sim

@@ -38,11 +38,11 @@ using noise::kHipNoiseNm;
 }  // namespace
 
 World::World(const config::Profile& profile, const SimOptions& options)
-    : profile_(profile),
+    : Subject(physics_step_of(options)),
+      profile_(profile),
       options_(options),
       body_(checked_body(profile, options, anthropometry_from(profile.subject.mass_kg,
                                                       profile.subject.height_m))),
-      dt_ns_(physics_step_of(options)),
       dt_s_(to_seconds(dt_ns_)),
       muscles_(profile.muscles, [&] {
         MuscleParams m;
@@ -71,21 +71,6 @@ World::World(const config::Profile& profile, const SimOptions& options)
   update_truth();
 }
 
-void World::advance_to(Nanos t) {
-  while (physics_time_ + dt_ns_ <= t) {
-    physics_time_ += dt_ns_;
-    step(physics_time_, dt_s_);
-  }
-  if (t > now_) now_ = t;
-}
-
-void World::set_posture_target_mm(Vec2 target_mm) {
-  if (!std::isfinite(target_mm.x) || !std::isfinite(target_mm.y)) {
-    throw std::invalid_argument("simulated subject: posture target must be finite");
-  }
-  target_mm_ = target_mm;
-}
-
 bool World::start_pull(const PullProfile& pull) { return actuator_.start(now_, pull); }
 
 void World::apply_stimulation(const std::vector<safety::ChannelCommand>& channels) {
@@ -93,11 +78,6 @@ void World::apply_stimulation(const std::vector<safety::ChannelCommand>& channel
   for (const safety::ChannelCommand& c : channels) {
     muscles_.command(c.channel, c.pw_us, c.amplitude_ma, now_);
   }
-}
-
-double World::walker_force_n() const {
-  return std::sqrt(walker_force_.x * walker_force_.x + walker_force_.y * walker_force_.y +
-                   walker_force_.z * walker_force_.z);
 }
 
 void World::step(Nanos t, double dt) {

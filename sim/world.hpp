@@ -56,9 +56,6 @@ class World final : public Subject {
 
   // Integrates at the physics rate up to t (no-op if t <= now()).
   SubjectModel model() const override { return SubjectModel::two_plane; }
-  void advance_to(Nanos t) override;
-  Nanos now() const override { return now_; }
-  Nanos physics_step() const override { return dt_ns_; }
 
   // Sit-to-stand over `duration` from `now` (the world is advanced to `now` first). From
   // seated, or from a transfer to the chair that is still under way; a no-op when already
@@ -71,8 +68,6 @@ class World final : public Subject {
 
   // The posture's CoP target (the display's blue circle), design frame, mm: the walker
   // reference and the standing posture follow it.
-  void set_posture_target_mm(Vec2 target_mm) override;
-  Vec2 posture_target_mm() const override { return target_mm_; }
 
   // What the stimulator delivers, effective after the electromechanical delay. Channels not
   // named keep their last output. Throws std::invalid_argument (and changes nothing) for a
@@ -94,7 +89,6 @@ class World final : public Subject {
   const std::optional<std::string>& engine_fault() const override { return no_engine_fault_; }
 
   const Truth& truth() const override { return truth_; }
-  double walker_force_n() const override;
   const config::Profile& profile() const override { return profile_; }
   const MuscleBank& muscles() const override { return muscles_; }
   const Anthropometry& body() const { return body_; }
@@ -106,6 +100,7 @@ class World final : public Subject {
  private:
   struct Dynamics;
 
+  void step(Nanos t) override { step(t, dt_s_); }
   void step(Nanos t, double dt);
   void step_standing(Nanos t, double dt);
   void step_transfer(Nanos t);
@@ -144,10 +139,7 @@ class World final : public Subject {
   std::optional<std::string> no_engine_fault_;  // the two-plane model has no engine to fail
   SimOptions options_;
   Anthropometry body_;
-  Nanos dt_ns_ = 0;
   double dt_s_ = 0.0;
-  Nanos now_ = 0;
-  Nanos physics_time_ = 0;
 
   MuscleBank muscles_;
   SagittalModel sag_model_;
@@ -164,7 +156,6 @@ class World final : public Subject {
   Transfer transfer_{};
   BodyPose pose_{};  // shown while not standing (seated, transfers, caught by the harness)
 
-  Vec2 target_mm_{};
   // The walker's reference: the whole-body centre of mass (ground projection) of the posture
   // solved for solved_target_mm_, and the subject's lagging version of it.
   Vec2 solved_target_mm_{};
@@ -181,7 +172,6 @@ class World final : public Subject {
   JointSensorDelay joint_delay_;
 
   GroundReaction ground_{};
-  Vec3 walker_force_{};
   Vec2 pull_force_{};
   Truth truth_{};
 

@@ -111,10 +111,10 @@ std::string fixed(double v, int digits) {
 }  // namespace
 
 MujocoSubject::MujocoSubject(const config::Profile& profile, const SimOptions& options)
-    : profile_(profile),
+    : Subject(physics_step_of(options)),
+      profile_(profile),
       options_(options),
       segments_(mujoco::segment_parameters_from(profile.subject.mass_kg, profile.subject.height_m)),
-      dt_ns_(physics_step_of(options)),
       dt_s_(to_seconds(dt_ns_)),
       muscles_(profile.muscles,
                [&] {
@@ -177,21 +177,6 @@ double MujocoSubject::hinge_angle(Hinge h) const { return engine_.data->qpos[qpo
 double MujocoSubject::hinge_rate(Hinge h) const { return engine_.data->qvel[dof_adr_[h_(h)]]; }
 double MujocoSubject::muscle_moment(Hinge h) const { return muscle_moment_[h_(h)]; }
 
-void MujocoSubject::advance_to(Nanos t) {
-  while (physics_time_ + dt_ns_ <= t) {
-    physics_time_ += dt_ns_;
-    step(physics_time_);
-  }
-  if (t > now_) now_ = t;
-}
-
-void MujocoSubject::set_posture_target_mm(Vec2 target_mm) {
-  if (!std::isfinite(target_mm.x) || !std::isfinite(target_mm.y)) {
-    throw std::invalid_argument("simulated subject: posture target must be finite");
-  }
-  target_mm_ = target_mm;
-}
-
 bool MujocoSubject::start_pull(const PullProfile& pull) { return actuator_.start(now_, pull); }
 
 void MujocoSubject::apply_stimulation(const std::vector<safety::ChannelCommand>& channels) {
@@ -199,11 +184,6 @@ void MujocoSubject::apply_stimulation(const std::vector<safety::ChannelCommand>&
   for (const safety::ChannelCommand& c : channels) {
     muscles_.command(c.channel, c.pw_us, c.amplitude_ma, now_);
   }
-}
-
-double MujocoSubject::walker_force_n() const {
-  return std::sqrt(walker_force_.x * walker_force_.x + walker_force_.y * walker_force_.y +
-                   walker_force_.z * walker_force_.z);
 }
 
 void MujocoSubject::begin_rise(Nanos now, Nanos duration) {

@@ -68,13 +68,8 @@ class MujocoSubject final : public Subject {
   std::unique_ptr<MujocoSubject> snapshot() const;
 
   SubjectModel model() const override { return SubjectModel::three_d; }
-  void advance_to(Nanos t) override;
-  Nanos now() const override { return now_; }
-  Nanos physics_step() const override { return dt_ns_; }
   void begin_rise(Nanos now, Nanos duration) override;
   void begin_sit(Nanos now, Nanos duration) override;
-  void set_posture_target_mm(Vec2 target_mm) override;
-  Vec2 posture_target_mm() const override { return target_mm_; }
   void apply_stimulation(const std::vector<safety::ChannelCommand>& channels) override;
   bool start_pull(const PullProfile& pull) override;
   ForcePlateSample plates() override;
@@ -89,7 +84,6 @@ class MujocoSubject final : public Subject {
   std::uint64_t engine_steps() const { return engine_steps_; }
   std::string engine_model() const override { return mjcf_; }
   const Truth& truth() const override { return truth_; }
-  double walker_force_n() const override;
   const config::Profile& profile() const override { return profile_; }
   const MuscleBank& muscles() const override { return muscles_; }
 
@@ -124,7 +118,7 @@ class MujocoSubject final : public Subject {
 
  private:
   MujocoSubject(const MujocoSubject&) = default;  // snapshot()
-  void step(Nanos t);
+  void step(Nanos t) override;
   void step_standing(Nanos t);
   void step_transfer(Nanos t);
   void apply_forces();     // muscles, passive moments, arms, pull, noise into the engine
@@ -166,10 +160,7 @@ class MujocoSubject final : public Subject {
   std::array<int, 2> foot_body_{}, thigh_body_{}, shank_body_{}, weld_id_{};  // index Side
   double waist_above_pelvis_ = 0.0;  // where the belt pulls (upright centre-of-mass height)
 
-  Nanos dt_ns_ = 0;
   double dt_s_ = 0.0;
-  Nanos now_ = 0;
-  Nanos physics_time_ = 0;
 
   MuscleBank muscles_;
   UpperExtremity ue_;
@@ -196,14 +187,12 @@ class MujocoSubject final : public Subject {
   std::uint64_t engine_steps_ = 0;
   Vec3 standing_com_{}, standing_shoulders_{};  // of the reference posture (qpos0)
 
-  Vec2 target_mm_{};
   Vec2 target_at_release_mm_{};
   Vec3 shoulder_reference_{};  // the arms' reference: the shoulders of the reference posture
 
   std::array<double, mujoco::kHingeCount> muscle_moment_{};
   std::array<Wrench, 2> foot_wrench_{};  // index Side
   Vec2 cop_m_{};
-  Vec3 walker_force_{};
   Vec2 pull_force_{};
   std::optional<config::Perturbation> perturbation_;  // playing since perturbation_start_
   Nanos perturbation_start_ = 0;
