@@ -35,7 +35,8 @@ int check_config(const std::string& profile, const std::string& limits_file,
       if (const auto refusal = subject_refusal(p, *model)) {
         const std::string name(sim::to_string(*model));
         std::fprintf(stderr, "%s: %s\n", p.source_file.c_str(), refusal->c_str());
-        std::fprintf(stderr, "REJECTED for --model %s: the %s simulated subject cannot be built from it\n",
+        std::fprintf(stderr,
+                     "REJECTED for --model %s: the %s simulated subject cannot be built from it\n",
                      name.c_str(), name.c_str());
         return 2;
       }

@@ -23,7 +23,9 @@ void BM_RiseTicks(benchmark::State& state) {
   const config::Profile p = config::load_profile_by_name(std::string(STANCE_SOURCE_DIR) +
                                                          "/config/subjects/S1.toml");
   std::vector<safety::ChannelCommand> stim;
-  for (const config::Muscle& m : p.muscles) stim.push_back({m.channel, m.p_norm_us, m.amplitude_ma});
+  for (const config::Muscle& m : p.muscles) {
+    stim.push_back({m.channel, m.p_norm_us, m.amplitude_ma});
+  }
   sim::SimOptions o;
   o.model = state.range(0) == 0 ? sim::SubjectModel::two_plane : sim::SubjectModel::three_d;
   double max_s = 0.0, total_s = 0.0;
@@ -38,7 +40,8 @@ void BM_RiseTicks(benchmark::State& state) {
     for (Nanos t = from_ms(10); t <= from_seconds(4.0); t += from_ms(10)) {
       const auto start = std::chrono::steady_clock::now();
       w.advance_to(t);
-      const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double took =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       max_s = std::max(max_s, took);
       total_s += took;
       ++ticks;
@@ -49,7 +52,12 @@ void BM_RiseTicks(benchmark::State& state) {
   state.counters["max_tick_ms"] = max_s * 1e3;
   state.counters["mean_tick_ms"] = ticks > 0 ? total_s / static_cast<double>(ticks) * 1e3 : 0.0;
 }
-BENCHMARK(BM_RiseTicks)->ArgName("model")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RiseTicks)
+    ->ArgName("model")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 
