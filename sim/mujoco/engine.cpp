@@ -3,6 +3,8 @@
 #include <mujoco/mujoco.h>
 
 #include <cstring>
+#include <mutex>
+#include <vector>
 #include <stdexcept>
 
 #include "sim/mujoco/engine_messages.hpp"
@@ -38,11 +40,41 @@ int root_body(const mjModel* m) {
 
 }  // namespace
 
-Engine::Engine(const std::string& mjcf)
-    : shared_model_(compile(mjcf), [](mjModel* m) { mj_deleteModel(m); }) {
-  model = shared_model_.get();
-  data = mj_makeData(model);
-  if (data == nullptr) throw std::runtime_error("3-D subject: MuJoCo could not allocate its data");
+// Copies live on several threads at once (perturbation_runner.cpp): the pool is locked.
+struct Engine::SharedModel {
+  explicit SharedModel(mjModel* m) : model(m) {}
+  SharedModel(const SharedModel&) = delete;
+  SharedModel& operator=(const SharedModel&) = delete;
+  ~SharedModel() {
+    for (mjData* d : retired) mj_deleteData(d);
+    mj_deleteModel(model);
+  }
+  mjData* take() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!retired.empty()) {
+        mjData* d = retired.back();
+        retired.pop_back();
+        return d;
+      }
+    }
+    mjData* d = mj_makeData(model);
+    if (d == nullptr) throw std::runtime_error("3-D subject: MuJoCo could not allocate its data");
+    return d;
+  }
+  void give_back(mjData* d) {
+    std::lock_guard<std::mutex> lock(mutex);
+    retired.push_back(d);
+  }
+
+  mjModel* model;
+  std::mutex mutex;
+  std::vector<mjData*> retired;
+};
+
+Engine::Engine(const std::string& mjcf) : shared_model_(std::make_shared<SharedModel>(compile(mjcf))) {
+  model = shared_model_->model;
+  data = shared_model_->take();
   weld_wrench_ = std::make_unique<WeldWrench>(model, root_body(model));
 }
 
@@ -50,11 +82,18 @@ Engine::Engine(const Engine& other)
     : model(other.model),
       shared_model_(other.shared_model_),
       weld_wrench_(std::make_unique<WeldWrench>(other.model, root_body(other.model))) {
-  data = mj_makeData(model);
-  if (data == nullptr) throw std::runtime_error("3-D subject: MuJoCo could not allocate its data");
+  data = shared_model_->take();
+  // mj_copyData overwrites the whole state (buffer and the stack in use), so a reused data
+  // continues exactly as a fresh one would.
   mj_copyData(data, model, other.data);
 }
 
-Engine::~Engine() { mj_deleteData(data); }
+void Engine::reserve_copies(int copies) {
+  std::vector<mjData*> made;
+  for (int k = 0; k < copies; ++k) made.push_back(shared_model_->take());
+  for (mjData* d : made) shared_model_->give_back(d);
+}
+
+Engine::~Engine() { shared_model_->give_back(data); }
 
 }  // namespace stance::sim::mujoco

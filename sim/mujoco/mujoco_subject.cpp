@@ -163,6 +163,9 @@ MujocoSubject::MujocoSubject(const config::Profile& profile, const SimOptions& o
   }
   show(canonical_pose(0.0));
   update_truth();
+  // A rise keeps two copies alive at once (the settled target and the one settling): their
+  // data is allocated here, not in the tick that starts them (engine.hpp).
+  engine_.reserve_copies(2);
 }
 
 MujocoSubject::~MujocoSubject() = default;
