@@ -229,6 +229,19 @@ void MujocoSubject::start_settle() {
 
 void MujocoSubject::advance_settle(Nanos t) {
   if (settling_) {
+    // The copy stands with the stimulation as it is now, not as it was when it started: the
+    // ramp goes on over the 0.5 s a copy takes, and a copy that kept its starting stimulation
+    // ended the rise in the posture of 5/6 of the baseline (S1: the CoP controller's first
+    // output after the rise then hit the interlock's slew limit).
+    const std::vector<MuscleUnit>& mine = muscles_.units();
+    const std::vector<MuscleUnit>& its = settling_->muscles_.units();
+    for (std::size_t i = 0; i < mine.size(); ++i) {
+      if (mine[i].applied_pw_us != its[i].applied_pw_us ||
+          mine[i].applied_amplitude_ma != its[i].applied_amplitude_ma) {
+        settling_->muscles_.command(mine[i].channel, mine[i].applied_pw_us, mine[i].applied_amplitude_ma,
+                                    settling_->now_);
+      }
+    }
     const std::int64_t n = std::min(kSettlePace, settle_steps_left_);
     const std::uint64_t before = settling_->engine_steps_;
     settling_->advance_to(settling_->physics_time_ + n * dt_ns_);
