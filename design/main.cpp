@@ -8,6 +8,7 @@
 
 #include "design/calibrate/calibrate_command.hpp"
 #include "design/command_context.hpp"
+#include "design/delay_margin/delay_margin_command.hpp"
 #include "design/identify/identify_command.hpp"
 #include "design/tune_command.hpp"
 #ifdef STANCE_DESIGN_MPI
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   design::identify::register_identify_command(cli);
   design::register_tune_command(cli, context);
   design::register_calibrate_command(cli, context);
+  design::register_delay_margin_command(cli, context);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
