@@ -88,7 +88,7 @@ int unstable_roots_at_zero_delay(const PendulumLoop& loop) {
         "sample rate is too low for this loop",
         std::abs(at_end - 1.0), end));
   }
-  constexpr int kGrid = 20000;
+  constexpr int kGrid = 5000;
   const double bottom = 1e-6 * loop.gain_below_one_beyond_rad_s();
   double angle = std::arg(1.0 + loop.open_loop(0.0));
   double previous = angle;
