@@ -94,7 +94,9 @@ int run(const DelayMarginOptions& o) {
     std::printf("  gain crossover                       %.4f rad/s (%.3f Hz), phase margin %.2f deg at zero delay\n",
                 c.frequency_rad_s, c.frequency_rad_s / (2.0 * std::numbers::pi), c.phase_margin_rad * 180.0 / std::numbers::pi);
   }
-  std::printf("  low-frequency gain margin            %.2f dB (seed 002 §II.A: at least -1 dB of it)\n", m.gain_margin_db);
+  std::printf("  low-frequency gain margin            %.2f dB (the loop gain may fall this far before the "
+              "pendulum tips; seed 002 §II.A asked for -1 dB)\n",
+              m.gain_margin_db);
   std::printf("  largest stable delay (Nyquist)       %.4f s\n", m.largest_stable_delay_s);
   std::printf("  phase margin at %.0f ms               %.2f deg\n", 1e3 * kSeedDelayS, at_seed_deg);
   if (m.largest_delay_with_required_margin_s) {
@@ -149,8 +151,9 @@ void register_delay_margin_command(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = app.add_subcommand(
       "delay-margin",
       "Delay margins of seed 002's PD-controlled inverted pendulum (its §II), from the linear "
-      "loop: the largest stable loop delay (Nyquist), the phase margin at the seed's 135 ms and "
-      "the largest delay keeping the seed's 20 deg phase margin; prints a table and writes JSON");
+      "loop: the largest stable total loop delay (Nyquist), the phase margin at the seed's "
+      "135 ms and the largest delay keeping the seed's 20 deg phase margin; prints a table and "
+      "writes JSON. Exit 2, writing nothing, on bad input or a loop unstable at zero delay");
   cmd->add_option("--kp", o->kp, "Proportional gain, N m/rad (seed 002 §III.A)")->capture_default_str();
   cmd->add_option("--kd", o->kd, "Derivative gain, N m s/rad (seed 002 §III.A)")->capture_default_str();
   cmd->add_option("--mass", o->mass, "Body mass, kg (seed 002 §II.A)")->capture_default_str();
