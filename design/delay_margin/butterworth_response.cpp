@@ -14,10 +14,9 @@ ButterworthResponse::ButterworthResponse(double cutoff_hz, double sample_rate_hz
   control::Butterworth3LowPass filter(cutoff_hz, sample_rate_hz);  // validates both
   // The poles are inside the unit circle, so h[n] decays geometrically; stop once a whole
   // cutoff period of samples stays below 1e-17 of the peak (the sum's rounding is larger).
-  // The cap only matters for absurd ratios (a 1e-6 cutoff at 1 MHz would need ~1e12).
-  const std::size_t window =
-      static_cast<std::size_t>(std::ceil(sample_rate_hz / cutoff_hz)) + 1;
-  constexpr std::size_t kMaxSamples = 50'000'000;
+  // The cap only matters for ratios far beyond a control loop's (10 Hz at 10 kHz needs ~2e4).
+  const std::size_t window = static_cast<std::size_t>(std::ceil(sample_rate_hz / cutoff_hz)) + 1;
+  constexpr std::size_t kMaxSamples = 2'000'000;
   double peak = 0.0;
   std::size_t quiet = 0;
   impulse_.reserve(4 * window);

@@ -1,10 +1,11 @@
 #include "design/delay_margin/delay_margin.hpp"
 
+#include <boost/math/tools/roots.hpp>  // TOMS 748; Boost comes with libpagmo-dev
+#include <fmt/format.h>
+
 #include <algorithm>
-#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <cstdint>
-#include <fmt/format.h>
 #include <numbers>
 
 namespace stance::design::delay_margin {
@@ -77,9 +78,9 @@ int unstable_roots_at_zero_delay(const PendulumLoop& loop) {
   const double i = loop.pendulum().inertia_kg_m2;
   const double mgh = loop.pendulum().gravity_stiffness_n_m_per_rad();
   // |L| < ~1e-4 beyond: |C| / (I w^2 - m g h) with |F| <= 1.
-  double end = std::max({1e4 * g.kd_n_m_s_per_rad / i,
-                         std::sqrt(1e4 * (g.kp_n_m_per_rad + mgh) / i),
-                         10.0 * loop.gain_below_one_beyond_rad_s()});
+  double end =
+      std::max({1e4 * g.kd_n_m_s_per_rad / i, std::sqrt(1e4 * (g.kp_n_m_per_rad + mgh) / i),
+                10.0 * loop.gain_below_one_beyond_rad_s()});
   if (const auto nyquist = loop.highest_frequency_rad_s()) end = std::min(end, *nyquist);
   const std::complex<double> at_end = 1.0 + loop.open_loop(end);
   if (std::abs(at_end - 1.0) > 0.05) {
@@ -144,7 +145,8 @@ DelayMargins analyse_delay_margins(const PendulumLoop& loop, double required_pha
   bool margin_met_at_zero = true;
   for (const GainCrossover& c : m.crossovers) {
     // The phase still to be used up at this crossover, in (0, 2 pi].
-    const double to_use = c.phase_margin_rad > 0.0 ? c.phase_margin_rad : c.phase_margin_rad + 2.0 * kPi;
+    const double to_use =
+        c.phase_margin_rad > 0.0 ? c.phase_margin_rad : c.phase_margin_rad + 2.0 * kPi;
     m.largest_stable_delay_s = std::min(m.largest_stable_delay_s, to_use / c.frequency_rad_s);
     if (c.phase_margin_rad < required) margin_met_at_zero = false;
     with_margin = std::min(with_margin, (c.phase_margin_rad - required) / c.frequency_rad_s);

@@ -55,6 +55,7 @@ int unstable_roots_at_zero_delay(const PendulumLoop& loop);
 
 // Throws LoopNotAnalysable, naming the reason, when the loop is unstable at zero delay or
 // has no gain crossover.
-DelayMargins analyse_delay_margins(const PendulumLoop& loop, double required_phase_margin_deg = 20.0);
+DelayMargins analyse_delay_margins(const PendulumLoop& loop,
+                                   double required_phase_margin_deg = 20.0);
 
 }  // namespace stance::design::delay_margin

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 
 #include "core/units.hpp"
@@ -19,9 +19,10 @@ namespace {
 
 using delay_margin::DelayMargins;
 
-constexpr double kSeedDelayS = 0.135;      // seed 002 §II.B: tau_M 85 ms + tau_F 40 + tau_E 10
-constexpr double kSeedMarginDeg = 20.0;    // seed 002 §II.A's robustness rule
-constexpr double kSeedCutoffHz = 10.0;     // seed 002 §III.A's Butterworth
+constexpr double kSeedDelayS = 0.135;    // seed 002 §II.B: tau_M 85 ms + tau_F 40 + tau_E 10
+constexpr double kSeedMarginDeg = 20.0;  // seed 002 §II.A's robustness rule
+constexpr double kSeedCutoffHz = 10.0;   // seed 002 §III.A's Butterworth
+constexpr double kMaxRateHz = 10000.0;
 
 struct DelayMarginOptions {
   double kp = 750.0;
@@ -51,7 +52,13 @@ std::string input_problem(const DelayMarginOptions& o) {
     return "--rate-hz is the Butterworth filter's sample rate: it needs --butterworth";
   }
   if (bad(o.rate_hz) || !(o.rate_hz > 2.0 * kSeedCutoffHz)) {
-    return fmt::format("--rate-hz {}: must be above twice the {} Hz cutoff", o.rate_hz, kSeedCutoffHz);
+    return fmt::format("--rate-hz {}: must be above twice the {} Hz cutoff", o.rate_hz,
+                       kSeedCutoffHz);
+  }
+  // The filter's response is summed from its impulse response, whose length grows with the
+  // rate; control rates are 100 to 1000 Hz.
+  if (o.rate_hz > kMaxRateHz) {
+    return fmt::format("--rate-hz {}: must be at most {} Hz", o.rate_hz, kMaxRateHz);
   }
   return {};
 }
@@ -85,18 +92,24 @@ int run(const DelayMarginOptions& o) {
   }
   const double at_seed_deg = m.phase_margin_deg(kSeedDelayS);
   const std::string filter_text =
-      o.butterworth ? fmt::format("3rd-order {} Hz Butterworth of control/ at {} Hz", kSeedCutoffHz, o.rate_hz)
+      o.butterworth ? fmt::format("3rd-order {} Hz Butterworth of control/ at {} Hz", kSeedCutoffHz,
+                                  o.rate_hz)
                     : "no feedback filter";
-  std::printf("seed 002 pendulum: m %g kg, I %g kg m^2 about the ankle, h %g m (m g h %.1f N m/rad)\n",
-              o.mass, o.inertia, o.com_height, pendulum.gravity_stiffness_n_m_per_rad());
+  std::printf(
+      "seed 002 pendulum: m %g kg, I %g kg m^2 about the ankle, h %g m (m g h %.1f N m/rad)\n",
+      o.mass, o.inertia, o.com_height, pendulum.gravity_stiffness_n_m_per_rad());
   std::printf("PD: KP %g N m/rad, KD %g N m s/rad; %s\n", o.kp, o.kd, filter_text.c_str());
   for (const auto& c : m.crossovers) {
-    std::printf("  gain crossover                       %.4f rad/s (%.3f Hz), phase margin %.2f deg at zero delay\n",
-                c.frequency_rad_s, c.frequency_rad_s / (2.0 * std::numbers::pi), c.phase_margin_rad * 180.0 / std::numbers::pi);
+    std::printf(
+        "  gain crossover                       %.4f rad/s (%.3f Hz), phase margin %.2f deg at "
+        "zero delay\n",
+        c.frequency_rad_s, c.frequency_rad_s / (2.0 * std::numbers::pi),
+        c.phase_margin_rad * 180.0 / std::numbers::pi);
   }
-  std::printf("  low-frequency gain margin            %.2f dB (the loop gain may fall this far before the "
-              "pendulum tips; seed 002 §II.A asked for -1 dB)\n",
-              m.gain_margin_db);
+  std::printf(
+      "  low-frequency gain margin            %.2f dB (the loop gain may fall this far before the "
+      "pendulum tips; seed 002 §II.A asked for -1 dB)\n",
+      m.gain_margin_db);
   std::printf("  largest stable delay (Nyquist)       %.4f s\n", m.largest_stable_delay_s);
   std::printf("  phase margin at %.0f ms               %.2f deg\n", 1e3 * kSeedDelayS, at_seed_deg);
   if (m.largest_delay_with_required_margin_s) {
@@ -117,8 +130,10 @@ int run(const DelayMarginOptions& o) {
   inputs["com_height_m"] = o.com_height;
   inputs["gravity_m_s2"] = kGravity;
   inputs["butterworth"] = o.butterworth;
-  inputs["butterworth_cutoff_hz"] = o.butterworth ? nlohmann::json(kSeedCutoffHz) : nlohmann::json(nullptr);
-  inputs["butterworth_rate_hz"] = o.butterworth ? nlohmann::json(o.rate_hz) : nlohmann::json(nullptr);
+  inputs["butterworth_cutoff_hz"] =
+      o.butterworth ? nlohmann::json(kSeedCutoffHz) : nlohmann::json(nullptr);
+  inputs["butterworth_rate_hz"] =
+      o.butterworth ? nlohmann::json(o.rate_hz) : nlohmann::json(nullptr);
   inputs["required_phase_margin_deg"] = kSeedMarginDeg;
   inputs["seed_delay_s"] = kSeedDelayS;
   j["inputs"] = inputs;
@@ -154,8 +169,10 @@ void register_delay_margin_command(CLI::App& app, CommandContext& context) {
       "loop: the largest stable total loop delay (Nyquist), the phase margin at the seed's "
       "135 ms and the largest delay keeping the seed's 20 deg phase margin; prints a table and "
       "writes JSON. Exit 2, writing nothing, on bad input or a loop unstable at zero delay");
-  cmd->add_option("--kp", o->kp, "Proportional gain, N m/rad (seed 002 §III.A)")->capture_default_str();
-  cmd->add_option("--kd", o->kd, "Derivative gain, N m s/rad (seed 002 §III.A)")->capture_default_str();
+  cmd->add_option("--kp", o->kp, "Proportional gain, N m/rad (seed 002 §III.A)")
+      ->capture_default_str();
+  cmd->add_option("--kd", o->kd, "Derivative gain, N m s/rad (seed 002 §III.A)")
+      ->capture_default_str();
   cmd->add_option("--mass", o->mass, "Body mass, kg (seed 002 §II.A)")->capture_default_str();
   cmd->add_option("--inertia", o->inertia, "Body inertia about the ankle, kg m^2 (seed 002 §II.A)")
       ->capture_default_str();

@@ -13,6 +13,7 @@
 #include <complex>
 #include <optional>
 
+#include "core/units.hpp"
 #include "design/delay_margin/butterworth_response.hpp"
 
 namespace stance::design::delay_margin {
@@ -21,7 +22,7 @@ struct PendulumParameters {  // seed 002 §II.A's typical adult male
   double mass_kg = 76.0;
   double inertia_kg_m2 = 66.0;  // about the ankle
   double com_height_m = 0.87;   // COM above the ankle
-  double gravity_m_s2 = 9.81;   // core/units.hpp's kGravity
+  double gravity_m_s2 = kGravity;
 
   double gravity_stiffness_n_m_per_rad() const { return mass_kg * gravity_m_s2 * com_height_m; }
 };

@@ -4,14 +4,13 @@
 // solver), the analog Butterworth prototype written from its textbook form, and the delayed
 // closed loop simulated in time.
 #include <Eigen/Core>
-#include <unsupported/Eigen/Polynomials>
-
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <deque>
 #include <numbers>
 #include <optional>
+#include <unsupported/Eigen/Polynomials>
 #include <vector>
 
 #include "control/butterworth.hpp"
@@ -99,11 +98,12 @@ inline double envelope_growth(const Pendulum& p, double tau, double seconds,
                               std::optional<double> rate_hz = std::nullopt,
                               bool butterworth = false, double dt = 1e-4) {
   const std::size_t delay_steps = static_cast<std::size_t>(std::lround(tau / dt));
-  const std::size_t hold_steps = rate_hz ? static_cast<std::size_t>(std::lround(1.0 / (*rate_hz * dt))) : 1;
+  const std::size_t hold_steps =
+      rate_hz ? static_cast<std::size_t>(std::lround(1.0 / (*rate_hz * dt))) : 1;
   std::optional<control::Butterworth3LowPass> filter;
   if (butterworth) filter.emplace(10.0, *rate_hz);
-  std::deque<double> torque(delay_steps, 0.0);  // commands, oldest first
-  double theta = 0.01, omega = 0.0, held = 0.0;     // 0.57 deg sway, at rest
+  std::deque<double> torque(delay_steps, 0.0);   // commands, oldest first
+  double theta = 0.01, omega = 0.0, held = 0.0;  // 0.57 deg sway, at rest
   const std::size_t steps = static_cast<std::size_t>(seconds / dt);
   double early = 0.0, late = 0.0;
   for (std::size_t n = 0; n < steps; ++n) {

@@ -15,8 +15,8 @@ using namespace stance::design::delay_margin;
 using stance::test::Pendulum;
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kTwoMs = 0.002;     // issue 14's bound on the delays
-constexpr double kHalfDeg = 0.5;     // and ours on the phase margin
+constexpr double kTwoMs = 0.002;  // issue 14's bound on the delays
+constexpr double kHalfDeg = 0.5;  // and ours on the phase margin
 
 PendulumLoop seed_loop(std::optional<double> butterworth_rate_hz = std::nullopt,
                        PdGains gains = {}) {
@@ -69,17 +69,19 @@ TEST(DelayMargin, NyquistLimitIsWhereACharacteristicRootCrossesTheAxis) {
   const Eigen::VectorXcd roots = stance::test::characteristic_roots(p, numeric, std::nullopt);
   double closest = INFINITY;
   for (Eigen::Index k = 0; k < roots.size(); ++k) {
-    closest = std::min(closest, std::abs(roots[k] - std::complex<double>(0.0, m.crossovers[0].frequency_rad_s)));
+    closest = std::min(
+        closest, std::abs(roots[k] - std::complex<double>(0.0, m.crossovers[0].frequency_rad_s)));
   }
   EXPECT_LT(closest, 1e-3);
   // And for other gains of seed 002's Fig. 2 pool (KP/KD 1.45 to 3.83).
-  for (const auto& [kp, kd] : {std::pair{700.0, 480.0}, std::pair{1000.0, 300.0}, std::pair{1200.0, 500.0}}) {
+  for (const auto& [kp, kd] :
+       {std::pair{700.0, 480.0}, std::pair{1000.0, 300.0}, std::pair{1200.0, 500.0}}) {
     Pendulum q;
     q.kp = kp;
     q.kd = kd;
     const DelayMargins mq = analyse_delay_margins(seed_loop(std::nullopt, {kp, kd}));
-    EXPECT_NEAR(mq.largest_stable_delay_s, stance::test::numeric_stability_limit(q, std::nullopt, 0.01, 0.8),
-                kTwoMs)
+    EXPECT_NEAR(mq.largest_stable_delay_s,
+                stance::test::numeric_stability_limit(q, std::nullopt, 0.01, 0.8), kTwoMs)
         << kp << " " << kd;
     EXPECT_NEAR(mq.largest_stable_delay_s, by_hand(q).pm0 / by_hand(q).wc, 1e-9) << kp << " " << kd;
   }
@@ -123,11 +125,15 @@ TEST(DelayMargin, ButterworthCostsAboutThirtyMillisecondsOfDelay) {
     const double wc = m.crossovers[0].frequency_rad_s;
     const double lag = -std::arg(stance::test::analog_butterworth(wc, 10.0));
     EXPECT_NEAR(wc, by_hand(p).wc, 1e-3) << fs;
-    EXPECT_NEAR(m.phase_margin_deg(0.135), (by_hand(p).pm0 - lag - wc * 0.135) * kDeg, kHalfDeg) << fs;
+    EXPECT_NEAR(m.phase_margin_deg(0.135), (by_hand(p).pm0 - lag - wc * 0.135) * kDeg, kHalfDeg)
+        << fs;
     ASSERT_TRUE(m.largest_delay_with_required_margin_s.has_value());
     EXPECT_NEAR(*m.largest_delay_with_required_margin_s,
-                m.largest_stable_delay_s - (20.0 / kDeg) / wc, 1e-9) << fs;
-    EXPECT_NEAR(*m.largest_delay_with_required_margin_s, (by_hand(p).pm0 - lag - 20.0 / kDeg) / wc, kTwoMs) << fs;
+                m.largest_stable_delay_s - (20.0 / kDeg) / wc, 1e-9)
+        << fs;
+    EXPECT_NEAR(*m.largest_delay_with_required_margin_s, (by_hand(p).pm0 - lag - 20.0 / kDeg) / wc,
+                kTwoMs)
+        << fs;
   }
 }
 

@@ -45,7 +45,8 @@ TEST(DelayMarginCommand, WritesTheThreeNumbersWithTheirInputs) {
   EXPECT_EQ(j["inputs"]["com_height_m"], 0.87);
   EXPECT_EQ(j["inputs"]["butterworth"], false);
   EXPECT_TRUE(j["inputs"]["butterworth_rate_hz"].is_null());
-  // The closed form of the unfiltered loop (test_delay_margin.cpp): 0.29819 s, 31.48 deg, 0.19452 s.
+  // The closed form of the unfiltered loop (test_delay_margin.cpp): 0.29819 s, 31.48 deg, 0.19452
+  // s.
   EXPECT_NEAR(j["largest_stable_delay_s"].get<double>(), 0.29819, 1e-4);
   EXPECT_NEAR(j["phase_margin_deg_at_135ms"].get<double>(), 31.483, 1e-2);
   EXPECT_NEAR(j["largest_delay_with_20deg_margin_s"].get<double>(), 0.19452, 1e-4);
@@ -70,7 +71,8 @@ TEST(DelayMarginCommand, ButterworthAndOtherGainsAndBodiesAreHonoured) {
   r = run_command(exe() + " --mass 100 --com-height 0.907 --inertia 90 --json " + heavy.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no gain crossover"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("--kp 750 --kd 350 on m 100 kg, I 90 kg m^2, h 0.907 m"), std::string::npos)
+  EXPECT_NE(r.output.find("--kp 750 --kd 350 on m 100 kg, I 90 kg m^2, h 0.907 m"),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(heavy));
   r = run_command(exe() + " --kp 1200 --kd 400 --mass 100 --com-height 0.907 --inertia 90 --json " +
@@ -79,7 +81,8 @@ TEST(DelayMarginCommand, ButterworthAndOtherGainsAndBodiesAreHonoured) {
   j = read_json(heavy);
   EXPECT_EQ(j["inputs"]["kp_n_m_per_rad"], 1200.0);
   EXPECT_EQ(j["inputs"]["inertia_kg_m2"], 90.0);
-  EXPECT_GT(j["largest_stable_delay_s"].get<double>(), j["largest_delay_with_20deg_margin_s"].get<double>());
+  EXPECT_GT(j["largest_stable_delay_s"].get<double>(),
+            j["largest_delay_with_20deg_margin_s"].get<double>());
 }
 
 TEST(DelayMarginCommand, BadInputIsRefusedWithExitTwoAndNothingWritten) {
@@ -96,8 +99,10 @@ TEST(DelayMarginCommand, BadInputIsRefusedWithExitTwoAndNothingWritten) {
       {"--kd -1", "--kd -1: the gain must be >= 0"},
       {"--kp 0 --kd 0", "no gain crossover"},
       {"--kp 600", "unstable at zero delay"},
-      {"--rate-hz 1000", "--rate-hz is the Butterworth filter's sample rate: it needs --butterworth"},
+      {"--rate-hz 1000",
+       "--rate-hz is the Butterworth filter's sample rate: it needs --butterworth"},
       {"--butterworth --rate-hz 15", "--rate-hz 15: must be above twice the 10 Hz cutoff"},
+      {"--butterworth --rate-hz 1e6", "--rate-hz 1000000: must be at most 10000 Hz"},
       {"--kp nan", "--kp nan"},
   };
   for (const Case& c : cases) {
@@ -128,9 +133,9 @@ TEST(DelayMarginCommand, BadInputIsRefusedWithExitTwoAndNothingWritten) {
 TEST(DelayMarginCommand, HelpNamesEveryOptionAndItsDefault) {
   const auto [code, text] = run_command(exe() + " --help");
   EXPECT_EQ(code, 0) << text;
-  for (const char* s : {"--kp", "--kd", "--mass", "--inertia", "--com-height", "--butterworth",
-                        "--rate-hz", "--json", "750", "350", "76", "66", "0.87", "100",
-                        "about the ankle", "sample-and-hold"}) {
+  for (const char* s :
+       {"--kp", "--kd", "--mass", "--inertia", "--com-height", "--butterworth", "--rate-hz",
+        "--json", "750", "350", "76", "66", "0.87", "100", "about the ankle", "sample-and-hold"}) {
     EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
   }
 }
