@@ -7,36 +7,23 @@
 
 #include <Eigen/Core>
 
+#include "core/anthropometric_tables.hpp"
 #include "core/units.hpp"
 
 namespace stance::sim::mujoco {
 
 namespace {
 
-// de Leva 1996 Table 4, males: length (mm, at stature 1741 mm), mass (% of body mass), centre
-// of mass (% of length from the first landmark), radii of gyration (% of length) about the
-// sagittal (ML), transverse (AP) and longitudinal axes.
-struct DeLeva {
-  double length_mm, mass_pct, com_pct, r_sagittal_pct, r_transverse_pct, r_longitudinal_pct;
-};
-constexpr double kDeLevaStatureMm = 1741.0;
-constexpr DeLeva kHead{242.9, 6.94, 50.02, 30.3, 31.5, 26.1};       // VERT-CERV
-constexpr DeLeva kUpperTrunk{242.1, 15.96, 50.66, 50.5, 32.0, 46.5};  // CERV-XYPH
-constexpr DeLeva kMiddleTrunk{215.5, 16.33, 45.02, 48.2, 38.3, 46.8};  // XYPH-OMPH
-constexpr DeLeva kLowerTrunk{145.7, 11.17, 61.15, 61.5, 55.1, 58.7};  // OMPH-MIDH
-constexpr DeLeva kUpperArm{281.7, 2.71, 57.72, 28.5, 26.9, 15.8};     // SJC-EJC
-constexpr DeLeva kForearm{268.9, 1.62, 45.74, 27.6, 26.5, 12.1};      // EJC-WJC
-constexpr DeLeva kHand{86.2, 0.61, 79.00, 62.8, 51.3, 40.1};          // WJC-MET3
-constexpr DeLeva kThigh{422.2, 14.16, 40.95, 32.9, 32.9, 14.9};       // HJC-KJC
-constexpr DeLeva kShank{434.0, 4.33, 44.59, 25.5, 24.9, 10.3};        // KJC-LMAL
-constexpr DeLeva kFoot{258.1, 1.37, 44.15, 25.7, 24.5, 12.4};         // HEEL-TTIP
+// de Leva 1996 Table 4 and Winter 2009 Fig. 4.1's landmarks: core/anthropometric_tables.hpp
+// (shared with control/'s body model).
+using namespace anthropometry;  // DeLevaSegment, its rows (kHead, kThigh, ...), the landmarks
 
 constexpr double kMinHeightM = 1.40, kMaxHeightM = 2.10;
 constexpr double kMinBmi = 15.0, kMaxBmi = 40.0;
 
 struct Scaled {
   double length, mass;
-  const DeLeva& table;
+  const DeLevaSegment& table;
   double com_from_first() const { return table.com_pct / 100.0 * length; }
   // Principal moments for a segment whose long axis is vertical: x (AP) about the transverse
   // axis, y (ML) about the sagittal one, z along it.
@@ -46,7 +33,7 @@ struct Scaled {
   }
 };
 
-Scaled scaled(const DeLeva& t, double mass_kg, double height_m) {
+Scaled scaled(const DeLevaSegment& t, double mass_kg, double height_m) {
   return {t.length_mm / kDeLevaStatureMm * height_m, t.mass_pct / 100.0 * mass_kg, t};
 }
 
@@ -123,19 +110,19 @@ SegmentParameters segment_parameters_from(double mass_kg, double height_m) {
 
   // Winter 2009 Fig. 4.1 as rung 1: ankle 0.039 H, shoulder 0.818 H, foot width 0.055 H,
   // the ankle ~1/4 of the foot's length ahead of the heel (sim/anthropometry.cpp).
-  p.ankle_z = 0.039 * H;
+  p.ankle_z = kAnkleHeightPerStature * H;
   p.knee_z = p.ankle_z + shank.length;
   p.hip_z = p.knee_z + thigh.length;
   p.lumbar_z = p.hip_z + lpt.length;  // the lumbosacral joint at de Leva's OMPH landmark
-  p.shoulder_z = 0.818 * H;
+  p.shoulder_z = kShoulderHeightPerStature * H;
   // Bell, Pedersen & Brand 1990 as rung 1 (sim/anthropometry.cpp).
-  p.hip_joint_separation = 0.105 * H;
+  p.hip_joint_separation = kHipSeparationPerStature * H;
   // Biacromial breadth 0.259 H (Winter Fig. 4.1) less ~4 cm on each side from the acromion to
   // the glenohumeral joint centre (assumed).
-  p.shoulder_separation = 0.259 * H - 0.08;
+  p.shoulder_separation = kBiacromialPerStature * H - kAcromionsToShoulderJointsM;
   p.foot_length = foot.length;
-  p.foot_width = 0.055 * H;
-  p.heel_behind_ankle = 0.25 * foot.length;
+  p.foot_width = kFootWidthPerStature * H;
+  p.heel_behind_ankle = kHeelBehindAnklePerFootLength * foot.length;
 
   p.foot.mass_kg = foot.mass;
   p.foot.com_m = {foot.com_from_first() - p.heel_behind_ankle, 0.0, -0.5 * p.ankle_z};
