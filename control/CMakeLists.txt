@@ -1,9 +1,15 @@
-# CoP feedback (seed 001 eq 1-8) and its optional seed 002 filter. Pure: no states/, drivers/,
-# sim/ or I/O; header-only use of config/profile.hpp's plain structs (no config library link).
+# CoP feedback (seed 001 eq 1-8) and its optional seed 002 filter; seed 002's ankle PD and PD +
+# gravity compensation with control's own body model and muscle allocation. Pure: no states/,
+# drivers/, sim/ or I/O; header-only use of config/profile.hpp's plain structs (no config library
+# link) and of core/'s shared tables.
 add_library(stance_control STATIC
+  ankle_pd.cpp
+  body_model.cpp
   butterworth.cpp
   cop_controller.cpp
   cop_measurement.cpp
+  muscle_allocation.cpp
+  pd_gravity.cpp
   pid.cpp
 )
 target_link_libraries(stance_control PUBLIC stance_core stance_warnings)

@@ -5,3 +5,8 @@ stance_add_test(test_control
   LABELS unit)
 # Its own binary: it replaces the global operator new to count allocations.
 stance_add_test(test_control_alloc SOURCES test_control_alloc.cpp LIBS stance_control LABELS unit)
+# Seed 002's joint feedback: control's body model, muscle allocation, PD + gravity, ankle PD.
+stance_add_test(test_control_joint_pd
+  SOURCES test_body_model.cpp test_muscle_allocation.cpp test_pd_gravity.cpp test_ankle_pd.cpp
+  LIBS stance_control
+  LABELS unit)
