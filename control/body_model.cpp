@@ -24,8 +24,8 @@ double com_from_first(const a::DeLevaSegment& t, double height_m) {
 
 void require_positive(const char* key, double v, const char* unit) {
   if (!std::isfinite(v) || !(v > 0.0)) {
-    throw std::invalid_argument(std::string("BodyModel: ") + key + " = " + std::to_string(v) +
-                                " " + unit + " must be finite and > 0");
+    throw std::invalid_argument(std::string("BodyModel: ") + key + " = " + std::to_string(v) + " " +
+                                unit + " must be finite and > 0");
   }
 }
 
@@ -73,8 +73,7 @@ BodySegments body_segments_from(double mass_kg, double height_m) {
       {mass_of(a::kHead, M), mpt + upt + head - com_from_first(a::kHead, H)},
       {2.0 * mass_of(a::kUpperArm, M), shoulder - com_from_first(a::kUpperArm, H)},
       {2.0 * mass_of(a::kForearm, M), shoulder - upper_arm - com_from_first(a::kForearm, H)},
-      {2.0 * mass_of(a::kHand, M),
-       shoulder - upper_arm - forearm - com_from_first(a::kHand, H)},
+      {2.0 * mass_of(a::kHand, M), shoulder - upper_arm - forearm - com_from_first(a::kHand, H)},
   };
   double hat_mass = 0.0, hat_first_moment = 0.0;
   for (const Part& p : parts) {
@@ -91,9 +90,9 @@ JointVector BodyModel::gravity_moments(const JointVector& q) const {
   JointVector m{};
 
   // HAT about the lumbar joint: its absolute forward tilt is -trunk_pitch.
-  const double hat_tilt = -q[at(Joint::trunk_pitch)];
+  const double hat_tilt = -q[joint_index(Joint::trunk_pitch)];
   const double hat_dx = s_.hat.com_from_lower_m * std::sin(hat_tilt);  // COM ahead of lumbar
-  m[at(Joint::trunk_pitch)] = g * s_.hat.mass_kg * hat_dx;
+  m[joint_index(Joint::trunk_pitch)] = g * s_.hat.mass_kg * hat_dx;
 
   struct LegJoints {
     Joint ankle, knee, hip;
@@ -104,9 +103,9 @@ JointVector BodyModel::gravity_moments(const JointVector& q) const {
   double hip_height[2]{};
   for (int side = 0; side < 2; ++side) {
     const LegJoints& j = legs[side];
-    const double shank_tilt = -q[at(j.ankle)];
-    const double thigh_tilt = shank_tilt + q[at(j.knee)];
-    const double pelvis_tilt = thigh_tilt - q[at(j.hip)];
+    const double shank_tilt = -q[joint_index(j.ankle)];
+    const double thigh_tilt = shank_tilt + q[joint_index(j.knee)];
+    const double pelvis_tilt = thigh_tilt - q[joint_index(j.hip)];
     // Horizontal positions ahead of this leg's ankle, heights above it.
     const double knee_x = s_.shank.length_m * std::sin(shank_tilt);
     const double hip_x = knee_x + s_.thigh.length_m * std::sin(thigh_tilt);
@@ -116,18 +115,17 @@ JointVector BodyModel::gravity_moments(const JointVector& q) const {
     const double pelvis_com_x = hip_x + s_.pelvis.com_from_lower_m * std::sin(pelvis_tilt);
     const double hat_com_x = lumbar_x + hat_dx;
     // Half the upper body on each leg, at the upper body's share-weighted COM.
-    const double upper_com_x =
-        (s_.pelvis.mass_kg * pelvis_com_x + s_.hat.mass_kg * hat_com_x) /
-        (s_.pelvis.mass_kg + s_.hat.mass_kg);
+    const double upper_com_x = (s_.pelvis.mass_kg * pelvis_com_x + s_.hat.mass_kg * hat_com_x) /
+                               (s_.pelvis.mass_kg + s_.hat.mass_kg);
 
     // Required muscle moment = sum of the weights above the joint times their lead on it, with
     // the sign of each DOF (derivation: body_model.hpp): ankle pf and hip extension resist a
     // forward lead, knee extension a backward one.
-    m[at(j.hip)] = g * half_upper_mass * (upper_com_x - hip_x);
-    m[at(j.knee)] = -g * (s_.thigh.mass_kg * (thigh_com_x - knee_x) +
-                          half_upper_mass * (upper_com_x - knee_x));
-    m[at(j.ankle)] = g * (s_.shank.mass_kg * shank_com_x + s_.thigh.mass_kg * thigh_com_x +
-                          half_upper_mass * upper_com_x);
+    m[joint_index(j.hip)] = g * half_upper_mass * (upper_com_x - hip_x);
+    m[joint_index(j.knee)] =
+        -g * (s_.thigh.mass_kg * (thigh_com_x - knee_x) + half_upper_mass * (upper_com_x - knee_x));
+    m[joint_index(j.ankle)] = g * (s_.shank.mass_kg * shank_com_x + s_.thigh.mass_kg * thigh_com_x +
+                                   half_upper_mass * upper_com_x);
 
     const double knee_z = s_.shank.length_m * std::cos(shank_tilt);
     hip_height[side] = knee_z + s_.thigh.length_m * std::cos(thigh_tilt);
@@ -139,14 +137,14 @@ JointVector BodyModel::gravity_moments(const JointVector& q) const {
 
   // Frontal sway mode: V = g [sum over legs of m_leg z_leg cos(beta) + m_upper (mean hip
   // height) cos(beta)], so Q = dV/d beta = -g sum (m_leg z_leg + m_upper/2 z_hip) sin(beta).
-  const double beta[2] = {-q[at(Joint::r_hip_ab)], q[at(Joint::l_hip_ab)]};
+  const double beta[2] = {-q[joint_index(Joint::r_hip_ab)], q[joint_index(Joint::l_hip_ab)]};
   double q_sway = 0.0;
   for (int side = 0; side < 2; ++side) {
     q_sway -= g * (leg_mass * leg_com_height[side] + half_upper_mass * hip_height[side]) *
               std::sin(beta[side]);
   }
-  m[at(Joint::l_hip_ab)] = 0.5 * q_sway;
-  m[at(Joint::r_hip_ab)] = -0.5 * q_sway;
+  m[joint_index(Joint::l_hip_ab)] = 0.5 * q_sway;
+  m[joint_index(Joint::r_hip_ab)] = -0.5 * q_sway;
   return m;
 }
 
@@ -156,9 +154,9 @@ JointVector BodyModel::gravity_moments_on(const JointVector& angle, const JointM
     // What the pair's mode needs: M_r + M_l for hip F/E (both hold the pelvis in parallel),
     // M_l - M_r for hip Ab/Ad (the sway mode moves them in opposite senses). A lone active
     // partner supplies all of it: its share plus sign x the passive one's.
-    const bool ar = active[at(r)], al = active[at(l)];
-    if (ar && !al) m[at(r)] += sign * m[at(l)];
-    if (al && !ar) m[at(l)] += sign * m[at(r)];
+    const bool ar = active[joint_index(r)], al = active[joint_index(l)];
+    if (ar && !al) m[joint_index(r)] += sign * m[joint_index(l)];
+    if (al && !ar) m[joint_index(l)] += sign * m[joint_index(r)];
   };
   share(Joint::r_hip_fe, Joint::l_hip_fe, 1.0);
   share(Joint::r_hip_ab, Joint::l_hip_ab, -1.0);

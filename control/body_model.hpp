@@ -38,7 +38,7 @@ namespace stance::control {
 using JointVector = std::array<double, kJointCount>;  // indexed by Joint
 using JointMask = std::array<bool, kJointCount>;
 
-constexpr std::size_t at(Joint j) { return static_cast<std::size_t>(j); }
+constexpr std::size_t joint_index(Joint j) { return static_cast<std::size_t>(j); }
 
 // One leg-side segment (or the HAT) as the controller sees it: mass, length from its lower
 // joint to its upper one, and its centre of mass's distance above the lower joint along it.

@@ -27,8 +27,8 @@ ParsedName parse(const std::string& name) {
   std::string abbrev = name.substr(2, end == std::string::npos ? std::string::npos : end - 2);
   if (end != std::string::npos) {
     const std::string index = name.substr(end + 1);
-    if (index.empty() || !std::all_of(index.begin(), index.end(),
-                                      [](char c) { return c >= '0' && c <= '9'; })) {
+    if (index.empty() ||
+        !std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; })) {
       throw bad();
     }
   }
@@ -37,10 +37,13 @@ ParsedName parse(const std::string& name) {
 
 double electrode_share(const MuscleGroup& g, config::Electrode e) {
   switch (e) {
-    case config::Electrode::nerve_cuff: return g.electrode_share.nerve_cuff;
-    case config::Electrode::surface: return g.electrode_share.surface;
+    case config::Electrode::nerve_cuff:
+      return g.electrode_share.nerve_cuff;
+    case config::Electrode::surface:
+      return g.electrode_share.surface;
     case config::Electrode::intramuscular:
-    case config::Electrode::epimysial: return g.electrode_share.implanted;
+    case config::Electrode::epimysial:
+      return g.electrode_share.implanted;
   }
   return 1.0;
 }
@@ -53,13 +56,19 @@ double recruitment(const MuscleStrength& m, double pw_us) {
 
 std::optional<Joint> joint_of(MuscleDof dof, bool right) {
   switch (dof) {
-    case MuscleDof::ankle_pf: return right ? Joint::r_ankle_pf : Joint::l_ankle_pf;
-    case MuscleDof::knee_ext: return right ? Joint::r_knee_fe : Joint::l_knee_fe;
-    case MuscleDof::hip_ext: return right ? Joint::r_hip_fe : Joint::l_hip_fe;
-    case MuscleDof::trunk_ext: return Joint::trunk_pitch;  // both sides' extensors, one DOF
-    case MuscleDof::hip_abd: return right ? Joint::r_hip_ab : Joint::l_hip_ab;
+    case MuscleDof::ankle_pf:
+      return right ? Joint::r_ankle_pf : Joint::l_ankle_pf;
+    case MuscleDof::knee_ext:
+      return right ? Joint::r_knee_fe : Joint::l_knee_fe;
+    case MuscleDof::hip_ext:
+      return right ? Joint::r_hip_fe : Joint::l_hip_fe;
+    case MuscleDof::trunk_ext:
+      return Joint::trunk_pitch;  // both sides' extensors, one DOF
+    case MuscleDof::hip_abd:
+      return right ? Joint::r_hip_ab : Joint::l_hip_ab;
     case MuscleDof::trunk_lateral:
-    case MuscleDof::count: break;
+    case MuscleDof::count:
+      break;
   }
   return std::nullopt;
 }
@@ -77,8 +86,9 @@ MuscleAllocation::MuscleAllocation(const std::vector<config::Muscle>& muscles,
     const ParsedName parsed = parse(c.name);
     const MuscleGroup* group = find_muscle_group(parsed.abbrev);
     if (group == nullptr) {
-      throw problem(c.name, "'" + parsed.abbrev + "' is not one of seed 001 Table 2's "
-                            "abbreviations (gs ta va vl am gx sm le te rf gm ab ip tf sa ql)");
+      throw problem(c.name, "'" + parsed.abbrev +
+                                "' is not one of seed 001 Table 2's "
+                                "abbreviations (gs ta va vl am gx sm le te rf gm ab ip tf sa ql)");
     }
     MuscleStrength m;
     m.name = c.name;
@@ -91,8 +101,9 @@ MuscleAllocation::MuscleAllocation(const std::vector<config::Muscle>& muscles,
                                 ") < saturation_us (" + std::to_string(c.saturation_us) + ")");
     }
     if (!std::isfinite(m.floor_us) || m.floor_us < 0.0 || m.floor_us > m.p_max_us) {
-      throw problem(c.name, "floor " + std::to_string(m.floor_us) + " us is outside [0, p_max_us = " +
-                                std::to_string(c.p_max_us) + "]");
+      throw problem(c.name, "floor " + std::to_string(m.floor_us) +
+                                " us is outside [0, p_max_us = " + std::to_string(c.p_max_us) +
+                                "]");
     }
     const double share = electrode_share(*group, c.electrode) * c.strength_scale;
     double largest = 0.0;
@@ -100,7 +111,7 @@ MuscleAllocation::MuscleAllocation(const std::vector<config::Muscle>& muscles,
       const MuscleAction& act = group->actions[a];
       const std::optional<Joint> j = joint_of(act.dof, parsed.right);
       if (!j) continue;
-      m.moment_per_excitation_nm[at(*j)] += act.max_moment_nm * share;
+      m.moment_per_excitation_nm[joint_index(*j)] += act.max_moment_nm * share;
       if (std::abs(act.max_moment_nm) > largest) {
         largest = std::abs(act.max_moment_nm);
         m.primary = *j;
@@ -130,7 +141,7 @@ double MuscleAllocation::pw_of(std::size_t i, double excitation) const {
 double MuscleAllocation::capacity_nm(Joint d, bool positive) const {
   double sum = 0.0;
   for (const MuscleStrength& m : muscles_) {
-    const double s = m.moment_per_excitation_nm[at(d)];
+    const double s = m.moment_per_excitation_nm[joint_index(d)];
     if (m.primary == d && (positive ? s > 0.0 : s < 0.0)) sum += m.max_excitation * s;
   }
   return sum;
@@ -142,11 +153,12 @@ const Allocation& MuscleAllocation::allocate(const JointVector& desired_nm,
   for (std::size_t i = 0; i < n; ++i) out_.excitation[i] = muscles_[i].floor_excitation;
 
   for (const Joint d : kAllocationOrder) {
-    const std::size_t k = at(d);
+    const std::size_t k = joint_index(d);
     if (!active[k] || !std::isfinite(desired_nm[k])) continue;
     double others = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (muscles_[i].primary != d) others += out_.excitation[i] * muscles_[i].moment_per_excitation_nm[k];
+      if (muscles_[i].primary != d)
+        others += out_.excitation[i] * muscles_[i].moment_per_excitation_nm[k];
     }
     const double need = desired_nm[k] - others;
     const bool positive = need >= 0.0;

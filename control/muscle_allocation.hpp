@@ -3,8 +3,9 @@
 // inverse from desired joint moments to pulse widths (issue 14: "turns the desired joint
 // moments into PWs by a per-tick inverse within each muscle's band, no optimiser in the tick").
 //
-// Strength table: muscle m's moment per unit excitation on DOF d, s(m, d) (N m), from its
-// group's peak moments (core/muscle_strength.hpp, seed 000 Table I; the same numbers the
+// Every profile muscle takes part, postural or controlled (in `joint` mode none is held constant,
+// seed 000). Strength table: muscle m's moment per unit excitation on DOF d, s(m, d) (N m), from
+// its group's peak moments (core/muscle_strength.hpp, seed 000 Table I; the same numbers the
 // simulated subject uses) x its electrode's share x its profile strength_scale / the number of
 // electrodes on that group and side. The controller does not know the simulated moment-angle
 // and moment-velocity curves: at upright they give 0.4-0.8 of these peaks, a model error the
@@ -52,7 +53,7 @@ struct MuscleStrength {
   JointVector moment_per_excitation_nm{};  // s(m, d), signed; 0 on DOFs it does not cross
   std::optional<Joint> primary;            // the DOF it is driven for
   double threshold_us = 0.0, saturation_us = 0.0;
-  double floor_us = 0.0, p_max_us = 0.0;  // the band
+  double floor_us = 0.0, p_max_us = 0.0;                // the band
   double floor_excitation = 0.0, max_excitation = 0.0;  // e_lo, e_hi
 };
 

@@ -33,15 +33,15 @@ struct PdGravitySettings {
 
   static JointMask case_vi() {
     JointMask m{};
-    for (const Joint j : kSeed002CaseVI) m[at(j)] = true;
+    for (const Joint j : kSeed002CaseVI) m[joint_index(j)] = true;
     return m;
   }
 };
 
 struct PdGravityOutput {
-  JointVector pd_nm{};       // KP e - KD theta_dot on active DOFs, 0 elsewhere
-  JointVector gravity_nm{};  // G(theta) on active DOFs, 0 elsewhere
-  JointVector desired_nm{};  // their sum
+  JointVector pd_nm{};                     // KP e - KD theta_dot on active DOFs, 0 elsewhere
+  JointVector gravity_nm{};                // G(theta) on active DOFs, 0 elsewhere
+  JointVector desired_nm{};                // their sum
   const Allocation* allocation = nullptr;  // excitations, PWs (profile order), achieved moments
 };
 

@@ -1,13 +1,13 @@
 // control/ankle_pd: seed 002 (002_3be28fffbd852206.txt) §II.B / §III.A's ankle PD
 // (KP = 750 N m/rad, KD = 350 N m s/rad) with and without §III.A's 3rd-order 10 Hz Butterworth
 // on the measurement, on a step of the ankle angle.
-#include "control/ankle_pd.hpp"
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include <gtest/gtest.h>
+#include "control/ankle_pd.hpp"
 
 namespace stance::control {
 namespace {

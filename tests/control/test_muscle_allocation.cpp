@@ -1,13 +1,12 @@
 // control/muscle_allocation: the strength table the controller builds from the profile and the
 // per-tick inverse from desired joint moments to PWs within each muscle's band.
-#include "control/muscle_allocation.hpp"
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-#include <gtest/gtest.h>
-
+#include "control/muscle_allocation.hpp"
 #include "joint_test_profiles.hpp"
 
 namespace stance::control {
@@ -25,7 +24,7 @@ JointMask all_active() {
 
 JointMask only(Joint j) {
   JointMask m{};
-  m[at(j)] = true;
+  m[joint_index(j)] = true;
   return m;
 }
 
@@ -49,13 +48,13 @@ TEST(MuscleAllocation, StrengthIsTheGroupsPeakTimesElectrodeShareOverItsElectrod
   le.strength_scale = 0.5;
   const MuscleAllocation a({lg, cuff, gx1, gx2, tf, ql, le}, {});
   const auto& m = a.muscles();
-  EXPECT_DOUBLE_EQ(m[0].moment_per_excitation_nm[at(Joint::r_ankle_pf)], 55.0 * 0.12);
-  EXPECT_DOUBLE_EQ(m[0].moment_per_excitation_nm[at(Joint::r_knee_fe)], -11.0 * 0.12);
-  EXPECT_DOUBLE_EQ(m[1].moment_per_excitation_nm[at(Joint::l_ankle_pf)], 55.0);
-  EXPECT_EQ(m[1].moment_per_excitation_nm[at(Joint::r_ankle_pf)], 0.0);
-  EXPECT_DOUBLE_EQ(m[2].moment_per_excitation_nm[at(Joint::l_hip_fe)], 28.0 / 2);
-  EXPECT_DOUBLE_EQ(m[3].moment_per_excitation_nm[at(Joint::l_hip_fe)], 28.0 / 2);
-  EXPECT_DOUBLE_EQ(m[6].moment_per_excitation_nm[at(Joint::trunk_pitch)], 35.0 * 0.5);
+  EXPECT_DOUBLE_EQ(m[0].moment_per_excitation_nm[joint_index(Joint::r_ankle_pf)], 55.0 * 0.12);
+  EXPECT_DOUBLE_EQ(m[0].moment_per_excitation_nm[joint_index(Joint::r_knee_fe)], -11.0 * 0.12);
+  EXPECT_DOUBLE_EQ(m[1].moment_per_excitation_nm[joint_index(Joint::l_ankle_pf)], 55.0);
+  EXPECT_EQ(m[1].moment_per_excitation_nm[joint_index(Joint::r_ankle_pf)], 0.0);
+  EXPECT_DOUBLE_EQ(m[2].moment_per_excitation_nm[joint_index(Joint::l_hip_fe)], 28.0 / 2);
+  EXPECT_DOUBLE_EQ(m[3].moment_per_excitation_nm[joint_index(Joint::l_hip_fe)], 28.0 / 2);
+  EXPECT_DOUBLE_EQ(m[6].moment_per_excitation_nm[joint_index(Joint::trunk_pitch)], 35.0 * 0.5);
   EXPECT_EQ(m[0].primary, Joint::r_ankle_pf);
   EXPECT_EQ(m[4].primary, Joint::r_hip_fe);  // TF: hip -10 and abduction +10, the first listed
   EXPECT_FALSE(m[5].primary.has_value());    // QL: lateral bend is not a feedback DOF
@@ -66,14 +65,15 @@ TEST(MuscleAllocation, StrengthIsTheGroupsPeakTimesElectrodeShareOverItsElectrod
 // come after its primary in kAllocationOrder: checked on the whole shared table.
 TEST(MuscleAllocation, EveryGroupsSecondaryDofsComeAfterItsPrimaryInTheOrder) {
   const auto rank = [](Joint j) {
-    return std::find(kAllocationOrder.begin(), kAllocationOrder.end(), j) - kAllocationOrder.begin();
+    return std::find(kAllocationOrder.begin(), kAllocationOrder.end(), j) -
+           kAllocationOrder.begin();
   };
   for (const MuscleGroup& g : muscle_groups()) {
     const config::Muscle m = joint_muscle(std::string("r_") + std::string(g.abbrev), 1, 0);
     const MuscleStrength& s = MuscleAllocation({m}, {}).muscles()[0];
     if (!s.primary) continue;
     for (std::size_t k = 0; k < kJointCount; ++k) {
-      if (s.moment_per_excitation_nm[k] == 0.0 || k == at(*s.primary)) continue;
+      if (s.moment_per_excitation_nm[k] == 0.0 || k == joint_index(*s.primary)) continue;
       EXPECT_LT(rank(*s.primary), rank(static_cast<Joint>(k))) << g.abbrev;
     }
   }
@@ -82,15 +82,15 @@ TEST(MuscleAllocation, EveryGroupsSecondaryDofsComeAfterItsPrimaryInTheOrder) {
 TEST(MuscleAllocation, ADesiredMomentInsideCapacityIsReproducedByExcitationsTimesStrengths) {
   const config::Profile p = seed002_subject_profile();
   JointVector desired{};
-  desired[at(Joint::trunk_pitch)] = 30.0;
-  desired[at(Joint::r_ankle_pf)] = 20.0;
-  desired[at(Joint::l_ankle_pf)] = -1.0;
-  desired[at(Joint::r_hip_fe)] = 25.0;
-  desired[at(Joint::l_hip_fe)] = 20.0;
-  desired[at(Joint::r_knee_fe)] = 20.0;
-  desired[at(Joint::l_knee_fe)] = 25.0;
-  desired[at(Joint::r_hip_ab)] = 12.0;
-  desired[at(Joint::l_hip_ab)] = 3.0;
+  desired[joint_index(Joint::trunk_pitch)] = 30.0;
+  desired[joint_index(Joint::r_ankle_pf)] = 20.0;
+  desired[joint_index(Joint::l_ankle_pf)] = -1.0;
+  desired[joint_index(Joint::r_hip_fe)] = 25.0;
+  desired[joint_index(Joint::l_hip_fe)] = 20.0;
+  desired[joint_index(Joint::r_knee_fe)] = 20.0;
+  desired[joint_index(Joint::l_knee_fe)] = 25.0;
+  desired[joint_index(Joint::r_hip_ab)] = 12.0;
+  desired[joint_index(Joint::l_hip_ab)] = 3.0;
   // Chosen inside what each DOF can make over its antagonists' and side effects' floor moments
   // (e.g. l_ankle -1: TA's 15 N m against GS's 9.6 N m at its 60 us floor).
   for (const bool floor_at_p_norm : {false, true}) {
@@ -118,11 +118,11 @@ TEST(MuscleAllocation, AMomentBeyondCapacitySaturatesAtPmaxAndNeverLeavesTheBand
   const config::Profile p = seed002_subject_profile();
   MuscleAllocation a(p.muscles);  // floor = p_norm
   JointVector desired{};
-  desired[at(Joint::r_ankle_pf)] = 1e4;
+  desired[joint_index(Joint::r_ankle_pf)] = 1e4;
   const Allocation& out = a.allocate(desired, only(Joint::r_ankle_pf));
   EXPECT_EQ(out.pw_us[muscle_index(p, "r_gs")], 250.0);
-  EXPECT_NEAR(out.achieved_nm[at(Joint::r_ankle_pf)],
-              55.0 + (40.0 - 20.0) / 230.0 * -15.0, 1e-9);  // all of GS, TA at its floor
+  EXPECT_NEAR(out.achieved_nm[joint_index(Joint::r_ankle_pf)], 55.0 + (40.0 - 20.0) / 230.0 * -15.0,
+              1e-9);  // all of GS, TA at its floor
 
   // Any demand, sane or wild, on any DOF set: every PW stays in [floor, p_max], never NaN.
   std::mt19937 rng(14);
@@ -148,7 +148,7 @@ TEST(MuscleAllocation, ANegativeMomentRecruitsOnlyTheAntagonists) {
   const config::Profile p = seed002_subject_profile();
   MuscleAllocation a(p.muscles);
   JointVector desired{};
-  desired[at(Joint::r_ankle_pf)] = -2.0;  // dorsiflexion
+  desired[joint_index(Joint::r_ankle_pf)] = -2.0;  // dorsiflexion
   const Allocation& out = a.allocate(desired, only(Joint::r_ankle_pf));
   for (std::size_t i = 0; i < p.muscles.size(); ++i) {
     if (p.muscles[i].name == "r_ta") {
@@ -160,11 +160,11 @@ TEST(MuscleAllocation, ANegativeMomentRecruitsOnlyTheAntagonists) {
   // TA's 15 N m makes the 2 N m plus what GS's floor (60 us) plantarflexes.
   const double gs_floor = (60.0 - 20.0) / 230.0 * 55.0;
   EXPECT_NEAR(out.excitation[muscle_index(p, "r_ta")], (2.0 + gs_floor) / 15.0, 1e-12);
-  EXPECT_NEAR(out.achieved_nm[at(Joint::r_ankle_pf)], -2.0, 1e-9);
+  EXPECT_NEAR(out.achieved_nm[joint_index(Joint::r_ankle_pf)], -2.0, 1e-9);
 
   // Negative hip F/E: no hip flexor in this set, so every hip muscle stays at its floor.
   JointVector flex{};
-  flex[at(Joint::l_hip_fe)] = -20.0;
+  flex[joint_index(Joint::l_hip_fe)] = -20.0;
   const Allocation& f = a.allocate(flex, only(Joint::l_hip_fe));
   for (std::size_t i = 0; i < p.muscles.size(); ++i) {
     EXPECT_EQ(f.pw_us[i], p.muscles[i].p_norm_us) << p.muscles[i].name;

@@ -1,14 +1,13 @@
 // control/pd_gravity: seed 002 (002_3be28fffbd852206.txt) §IV.A's PD + gravity compensation,
 // tau = KP (theta_ref - theta) - KD theta_dot + G(theta), KP = 1000, KD = 300 on Table 2's
 // Case VI, at a known posture and rates worked out by hand.
-#include "control/pd_gravity.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-#include <gtest/gtest.h>
-
+#include "control/pd_gravity.hpp"
 #include "joint_test_profiles.hpp"
 
 namespace stance::control {
@@ -25,9 +24,9 @@ TEST(PdGravity, DefaultsAreSeed002CaseVIWithKp1000Kd300) {
   int active = 0;
   for (const bool a : s.active) active += a;
   EXPECT_EQ(active, 6);
-  for (const Joint j : {Joint::r_ankle_pf, Joint::l_ankle_pf, Joint::r_knee_fe,
-                        Joint::l_knee_fe, Joint::l_hip_ab, Joint::r_hip_fe}) {
-    EXPECT_TRUE(s.active[at(j)]);
+  for (const Joint j : {Joint::r_ankle_pf, Joint::l_ankle_pf, Joint::r_knee_fe, Joint::l_knee_fe,
+                        Joint::l_hip_ab, Joint::r_hip_fe}) {
+    EXPECT_TRUE(s.active[joint_index(j)]);
   }
 }
 
@@ -36,22 +35,23 @@ TEST(PdGravity, DesiredMomentsAtAKnownPostureAndRatesAreKpErrorMinusKdRatePlusGr
   PdGravity pd(p, PdGravitySettings{});
   JointSample s;
   // 10 deg dorsiflexion, 20 deg knee flexion, frontal sway 0.05 rad, moving.
-  s.angle[at(Joint::r_ankle_pf)] = s.angle[at(Joint::l_ankle_pf)] = -deg(10);
-  s.angle[at(Joint::r_knee_fe)] = s.angle[at(Joint::l_knee_fe)] = -deg(20);
-  s.angle[at(Joint::l_hip_ab)] = 0.05;
-  s.angle[at(Joint::r_hip_ab)] = -0.05;
-  s.velocity[at(Joint::r_ankle_pf)] = -0.10;
-  s.velocity[at(Joint::l_ankle_pf)] = 0.05;
-  s.velocity[at(Joint::r_knee_fe)] = 0.20;
-  s.velocity[at(Joint::l_hip_ab)] = -0.02;
-  s.velocity[at(Joint::r_hip_fe)] = 0.30;
-  s.velocity[at(Joint::trunk_pitch)] = 1.0;  // not active: no effect
+  s.angle[joint_index(Joint::r_ankle_pf)] = s.angle[joint_index(Joint::l_ankle_pf)] = -deg(10);
+  s.angle[joint_index(Joint::r_knee_fe)] = s.angle[joint_index(Joint::l_knee_fe)] = -deg(20);
+  s.angle[joint_index(Joint::l_hip_ab)] = 0.05;
+  s.angle[joint_index(Joint::r_hip_ab)] = -0.05;
+  s.velocity[joint_index(Joint::r_ankle_pf)] = -0.10;
+  s.velocity[joint_index(Joint::l_ankle_pf)] = 0.05;
+  s.velocity[joint_index(Joint::r_knee_fe)] = 0.20;
+  s.velocity[joint_index(Joint::l_hip_ab)] = -0.02;
+  s.velocity[joint_index(Joint::r_hip_fe)] = 0.30;
+  s.velocity[joint_index(Joint::trunk_pitch)] = 1.0;  // not active: no effect
   JointVector ref{};
-  ref[at(Joint::r_hip_fe)] = 0.02;
+  ref[joint_index(Joint::r_hip_fe)] = 0.02;
 
   // Gravity by hand (test_body_model.cpp's sums for 66.7 kg, 1.72 m, evaluated): ankle
-  // +0.132852 N m, knee +22.6178 N m, each hip -4.37087 N m; the sway with these flexed legs: Q = -g sum over legs
-  // (m_leg z_leg + (mp + mh)/2 z_hip) sin(0.05), heights from the tilted shank and thigh.
+  // +0.132852 N m, knee +22.6178 N m, each hip -4.37087 N m; the sway with these flexed legs: Q =
+  // -g sum over legs (m_leg z_leg + (mp + mh)/2 z_hip) sin(0.05), heights from the tilted shank and
+  // thigh.
   const double g = 9.81, M = 66.7, H = 1.72;
   const double Ls = 434.0 / 1741.0 * H, Lt = 422.2 / 1741.0 * H;
   const double ms = 0.0433 * M, mt = 0.1416 * M, mp = 0.1117 * M;
@@ -65,9 +65,10 @@ TEST(PdGravity, DesiredMomentsAtAKnownPostureAndRatesAreKpErrorMinusKdRatePlusGr
 
   const PdGravityOutput& out = pd.compute(ref, s);
   const auto expect = [&](Joint j, double pd_part, double gravity) {
-    EXPECT_NEAR(out.pd_nm[at(j)], pd_part, 1e-9 * std::max(1.0, std::abs(pd_part)));
-    EXPECT_NEAR(out.gravity_nm[at(j)], gravity, 1e-6 * std::max(1e-3, std::abs(gravity)));
-    EXPECT_NEAR(out.desired_nm[at(j)], pd_part + gravity, 1e-6 * std::abs(pd_part + gravity));
+    EXPECT_NEAR(out.pd_nm[joint_index(j)], pd_part, 1e-9 * std::max(1.0, std::abs(pd_part)));
+    EXPECT_NEAR(out.gravity_nm[joint_index(j)], gravity, 1e-6 * std::max(1e-3, std::abs(gravity)));
+    EXPECT_NEAR(out.desired_nm[joint_index(j)], pd_part + gravity,
+                1e-6 * std::abs(pd_part + gravity));
   };
   // Ankles: 1000 x 0.174533 - 300 x rate.
   expect(Joint::r_ankle_pf, 1000.0 * deg(10) - 300.0 * -0.10, 0.132852231638685);
@@ -79,10 +80,10 @@ TEST(PdGravity, DesiredMomentsAtAKnownPostureAndRatesAreKpErrorMinusKdRatePlusGr
   expect(Joint::r_hip_fe, 1000.0 * 0.02 - 300.0 * 0.30, 2.0 * -4.370874287473687);
   // Left hip Ab/Ad makes the whole sway moment M_l - M_r = Q (right Ab/Ad is passive).
   expect(Joint::l_hip_ab, 1000.0 * -0.05 - 300.0 * -0.02, q_sway);
-  EXPECT_NEAR(out.gravity_nm[at(Joint::l_hip_ab)],
-              all[at(Joint::l_hip_ab)] - all[at(Joint::r_hip_ab)], 1e-9);
+  EXPECT_NEAR(out.gravity_nm[joint_index(Joint::l_hip_ab)],
+              all[joint_index(Joint::l_hip_ab)] - all[joint_index(Joint::r_hip_ab)], 1e-9);
   for (const Joint j : {Joint::trunk_pitch, Joint::l_hip_fe, Joint::r_hip_ab}) {
-    EXPECT_EQ(out.desired_nm[at(j)], 0.0);
+    EXPECT_EQ(out.desired_nm[joint_index(j)], 0.0);
   }
 
   // The allocation the controller hands on stays in every muscle's band.
@@ -97,9 +98,9 @@ TEST(PdGravity, ANaNAngleLeavesTheDofsItFeedsAtTheirFloor) {
   const config::Profile p = seed002_subject_profile();
   PdGravity pd(p, PdGravitySettings{});
   JointSample s;
-  s.angle[at(Joint::r_knee_fe)] = std::nan("");
+  s.angle[joint_index(Joint::r_knee_fe)] = std::nan("");
   const PdGravityOutput& out = pd.compute(JointVector{}, s);
-  EXPECT_FALSE(std::isfinite(out.desired_nm[at(Joint::r_knee_fe)]));
+  EXPECT_FALSE(std::isfinite(out.desired_nm[joint_index(Joint::r_knee_fe)]));
   for (std::size_t i = 0; i < p.muscles.size(); ++i) {
     EXPECT_TRUE(std::isfinite(out.allocation->pw_us[i]));
     if (p.muscles[i].name == "r_va") {
