@@ -10,3 +10,6 @@ stance_add_test(test_control_joint_pd
   SOURCES test_body_model.cpp test_muscle_allocation.cpp test_pd_gravity.cpp test_ankle_pd.cpp
   LIBS stance_control
   LABELS unit)
+# Its own binary: it replaces the global operator new to count allocations.
+stance_add_test(test_control_joint_pd_alloc SOURCES test_joint_pd_alloc.cpp LIBS stance_control
+  LABELS unit)
