@@ -27,7 +27,7 @@ using stance::MuscleGroup;
 const MuscleGroup& muscle_group(std::string_view abbrev);
 
 // Share of the group's moments one electrode recruits: a nerve cuff recruits everything the
-// nerve supplies, an intramuscular electrode one muscle of the group (see the .cpp).
+// nerve supplies, an intramuscular electrode one muscle of the group (core/muscle_strength.hpp).
 double electrode_fraction(std::string_view abbrev, config::Electrode electrode);
 
 // Isometric moment-angle factor in [0, 1]. `lengthening_rad` is the joint angle measured in
