@@ -12,11 +12,10 @@
 // the supervisor's, not this function's, to judge).
 #include <array>
 
+#include "control/joint_vector.hpp"
 #include "core/sensors.hpp"
 
 namespace stance::control {
-
-using JointVector = std::array<double, kJointCount>;
 
 struct AnnPdGains {
   JointVector kp{};  // unitless

@@ -31,14 +31,10 @@
 //   closed chain's inverse (Nakamura), which this model does not carry.
 #include <array>
 
+#include "control/joint_vector.hpp"
 #include "core/sensors.hpp"
 
 namespace stance::control {
-
-using JointVector = std::array<double, kJointCount>;  // indexed by Joint
-using JointMask = std::array<bool, kJointCount>;
-
-constexpr std::size_t joint_index(Joint j) { return static_cast<std::size_t>(j); }
 
 // One leg-side segment (or the HAT) as the controller sees it: mass, length from its lower
 // joint to its upper one, and its centre of mass's distance above the lower joint along it.
