@@ -26,7 +26,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/CMakeLists.txt)
   target_compile_definitions(stance-design PRIVATE STANCE_DESIGN_MPI)
 endif()
 
-foreach(sub identify mpi calibrate)
+foreach(sub identify mpi calibrate joint)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -13,7 +13,7 @@ function(stance_add_test name)
   endif()
 endfunction()
 
-foreach(sub core config control safety states protocol drivers sim sim_mujoco app design design_mpi design_identify design_calibrate vm scenarios telemetry telemetry_display)
+foreach(sub core config control safety states protocol drivers sim sim_mujoco app design design_mpi design_identify design_calibrate design_joint vm scenarios telemetry telemetry_display)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()
