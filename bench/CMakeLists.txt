@@ -39,3 +39,9 @@ endif()
 # Seed 000's ANN-PD tick: eq 4 + the 9-22-16 network's forward pass (issue 14: < 20 us).
 add_executable(bench_joint_network bench_joint_network.cpp)
 target_link_libraries(bench_joint_network PRIVATE stance_control benchmark::benchmark stance_warnings)
+
+# stance-design joint's training (seed 000 §II.D): Levenberg-Marquardt epochs of 9-22-16 on 4672 samples.
+if(TARGET stance_design_joint)
+  add_executable(bench_design_joint bench_design_joint.cpp)
+  target_link_libraries(bench_design_joint PRIVATE stance_design_joint benchmark::benchmark stance_warnings)
+endif()

@@ -77,7 +77,7 @@ class EarlyStopping final : public ceres::IterationCallback {
   std::size_t best_epoch = 0;
   std::size_t failures = 0;
   bool stopped = false;
-  TrainingStop stop = TrainingStop::solver_converged;
+  TrainingStop stop = TrainingStop::solver_stopped;
 
  private:
   void record(double training_mse) {
@@ -117,7 +117,7 @@ const char* to_string(TrainingStop stop) {
     case TrainingStop::epoch_cap: return "epoch cap";
     case TrainingStop::validation_failures: return "validation error rose for the allowed epochs";
     case TrainingStop::mse_goal: return "training MSE goal reached";
-    case TrainingStop::solver_converged: return "solver converged";
+    case TrainingStop::solver_stopped: return "the solver ended the solve (see its report)";
   }
   return "unknown";
 }
@@ -187,7 +187,7 @@ TrainingResult train_network(const TrainingData& data, const TrainingOptions& op
 
   TrainingResult result{make_network(shape, watch.best_parameters, input_map, output_map),
                         std::move(split), std::move(watch.history), watch.best_epoch,
-                        watch.stopped ? watch.stop : TrainingStop::solver_converged,
+                        watch.stopped ? watch.stop : TrainingStop::solver_stopped,
                         options.max_epochs == 0 ? std::string("no epochs requested")
                                                 : summary.BriefReport()};
   return result;

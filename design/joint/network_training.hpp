@@ -45,7 +45,8 @@ enum class TrainingStop {
   epoch_cap,            // max_epochs accepted steps
   validation_failures,  // max_validation_failures epochs without a better validation error
   mse_goal,             // training MSE reached mse_goal
-  solver_converged,     // Ceres stopped on its own (gradient tolerance, or mu could not grow more)
+  solver_stopped,       // Ceres ended the solve itself (gradient tolerance, mu at its limit, or a
+                        // numerical failure: solver_report says which)
 };
 const char* to_string(TrainingStop stop);
 
