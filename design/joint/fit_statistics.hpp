@@ -1,6 +1,6 @@
 #pragma once
 // How well a trained network fits a set of samples: the normalised mean squared error training
-// minimises, and seed 000's Table IV (000_cc065218b069bf0a.txt §III, "ANN results") columns.
+// minimises, and the columns of seed 000's Table IV (000_cc065218b069bf0a.txt, "ANN results").
 // Predictions are the network's unclamped output (FeedforwardNetwork::unclamped_output(), what
 // MATLAB's network returns; the [0, 1] clamp is the controller's, not the fit's).
 #include <cstddef>

@@ -1,5 +1,6 @@
 #include "design/joint/network_training.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <stdexcept>
