@@ -1,30 +1,12 @@
 // The ANN-PD path the tick runs, eq 4 then FeedforwardNetwork::forward on a 9-22-16 network,
-// must not allocate (it runs on the control thread). Its own binary: it replaces the global
-// operator new to count allocations.
+// must not allocate (it runs on the control thread); allocation_counter.cpp counts.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
+#include "allocation_counter.hpp"
 #include "control/ann_pd_inputs.hpp"
 #include "control/feedforward_network.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace stance::control {
 namespace {
@@ -50,7 +32,7 @@ TEST(NetworkAllocation, EqFourAndForwardAreAllocationFree) {
   JointSample s;
 
   double sum = 0.0;
-  const long before = g_allocations.load();
+  const long before = testing::allocations();
   for (int tick = 0; tick < 2000; ++tick) {
     for (std::size_t i = 0; i < kJointCount; ++i) {
       s.angle[i] = 0.05 * std::sin(0.01 * tick + static_cast<double>(i));
@@ -59,7 +41,7 @@ TEST(NetworkAllocation, EqFourAndForwardAreAllocationFree) {
     const JointVector in = ann_pd_inputs(s, setpoint, g);
     sum += net.forward(in).sum();
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(testing::allocations() - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 
