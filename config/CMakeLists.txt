@@ -11,6 +11,7 @@ add_library(stance_config STATIC
   perturbation_set.cpp
   profile.cpp
   toml_reader.cpp
+  temporary_file.cpp
   write_profile.cpp)
 target_link_libraries(stance_config
   PUBLIC stance_core stance_warnings

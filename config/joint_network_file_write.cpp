@@ -15,6 +15,7 @@
 
 #include "config/joint_network_file.hpp"
 #include "config/load.hpp"
+#include "config/temporary_file.hpp"
 #include "config/toml_reader.hpp"
 
 namespace stance::config {
@@ -107,42 +108,6 @@ std::string document_text(const JointNetwork& net) {
            "\n";
   }
   return out;
-}
-
-std::string errno_text() { return std::strerror(errno); }
-
-// Writes `text` to a new unique file beside `out`, flushed to disk; returns its path.
-fs::path write_temporary_beside(const fs::path& out, const std::string& text) {
-  std::string name = out.string() + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0) {
-    throw std::runtime_error("cannot create a temporary file beside " + out.string() + ": " +
-                             errno_text());
-  }
-  const fs::path tmp(name);
-  auto fail = [&](const std::string& why) {
-    ::close(fd);
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + tmp.string() + ": " + why);
-  };
-  const char* data = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) fail(errno_text());
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) fail(errno_text());
-  if (::close(fd) != 0) {
-    const std::string why = errno_text();
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + tmp.string() + ": " + why);
-  }
-  return tmp;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "config/load.hpp"
+#include "config/temporary_file.hpp"
 #include "config/model_bounds.hpp"
 #include "config/toml_reader.hpp"
 
@@ -175,43 +176,6 @@ std::string document_text(const toml::table& root) {
   }
   write_section(out, rest, "");
   return out;
-}
-
-std::string errno_text() { return std::strerror(errno); }
-
-// Writes `text` to a new unique file beside `out`, flushed to disk; returns its path.
-fs::path write_temporary_beside(const fs::path& out, const std::string& text) {
-  std::string name = out.string() + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0) {
-    throw std::runtime_error("cannot create a temporary file beside " + out.string() + ": " +
-                             errno_text());
-  }
-  const fs::path tmp(name);
-  const char* data = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = errno_text();
-      ::close(fd);
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string() + ": " + why);
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  // mkstemp makes the file 0600; a profile is read by whoever runs stance.
-  const bool ok = ::fchmod(fd, 0644) == 0 && ::fsync(fd) == 0;
-  const std::string why = ok ? "" : errno_text();
-  if (::close(fd) != 0 || !ok) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + tmp.string() + ": " + (ok ? errno_text() : why));
-  }
-  return tmp;
 }
 
 // The loader's problems name the temporary file; the operator knows the file as `out`.
