@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "core/units.hpp"
 #include "safety/profile_hash.hpp"
@@ -31,6 +33,29 @@ ControlLoop::ControlLoop(const config::Profile& profile, drivers::DriverSet& dri
       period_(static_cast<Nanos>(std::llround(1e9 / profile.control.rate_hz))),
       watchdog_(safety::WatchdogConfig{period_, options.safety.watchdog_margin}) {
   record_.applied_pw_us.assign(profile.muscles.size(), 0);
+  // The joint controller: seed 002 §IV.A's PD + gravity with its Case VI defaults (KP = 1000
+  // N m/rad, KD = 300 N m s/rad on rA_DP, lA_DP, rK_FE, lK_FE, lH_AA, rH_FE), every muscle in
+  // its joint band [joint_min_us, p_max_us]. A profile that starts in joint mode must be able
+  // to run it; one that starts in cop mode only loses the `controller joint` command.
+  try {
+    control::PdGravitySettings settings;
+    for (const config::Muscle& m : profile.muscles) settings.floor_us.push_back(m.joint_floor_us());
+    joint_controller_.emplace(profile, settings);
+  } catch (const std::invalid_argument& e) {
+    joint_unavailable_ = std::string("the joint controller cannot run this profile: ") + e.what();
+    if (profile.control.mode == config::ControllerMode::joint) {
+      throw std::invalid_argument(profile.source_file + ": control.mode = \"joint\": " +
+                                  joint_unavailable_);
+    }
+  }
+  if (profile.control.mode == config::ControllerMode::joint && !drivers.joints) {
+    throw std::invalid_argument(profile.source_file +
+                                ": control.mode = \"joint\" needs joint sensors, and this "
+                                "session has no joint sensor driver");
+  }
+  blend_duration_ = static_cast<Nanos>(std::llround(profile.control.blend_s * 1e9));
+  blend_offset_.assign(profile.muscles.size(), 0.0);
+  request_.assign(profile.muscles.size(), 0.0);
   // Until the first tick the stimulator is off, so that is what a watchdog would hold.
   safety::InterlockContext off;
   off.zero_required = true;
@@ -86,6 +111,87 @@ safety::CheckContext ControlLoop::check_context(Nanos now, const control::CopMea
   return c;
 }
 
+std::optional<std::string> ControlLoop::joint_sensors_problem() const {
+  if (!joint_controller_) return joint_unavailable_;
+  if (!drivers_.joints) return std::string("this session has no joint sensor driver");
+  using safety::FlagId;
+  for (const FlagId id : {FlagId::joint_sensors_stale, FlagId::joint_sensors_frozen,
+                          FlagId::joint_sensors_not_finite, FlagId::joint_sensors_out_of_range}) {
+    const safety::Flag& f = monitor_.flags()[id];
+    if (f.raised) return std::string(safety::to_string(id)) + (f.why.empty() ? "" : ": " + f.why);
+  }
+  if (joints_.sequence == 0) return std::string("no joint sample received yet");
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    if (!std::isfinite(joints_.angle[i]) || !std::isfinite(joints_.velocity[i])) {
+      return std::string("joint sample not finite");
+    }
+  }
+  return std::nullopt;
+}
+
+std::span<const double> ControlLoop::controller_request(Nanos now, control::Setpoint& sp,
+                                                        const control::CopMeasurement& cop) {
+  const bool joint = decision_.controller == config::ControllerMode::joint &&
+                     joint_controller_.has_value() && sp.closed_loop;
+  // The CoP controller runs every tick, open loop while the joint controller drives: its
+  // filter stays settled and its PIDs stay at reset, so switching back starts it from zero
+  // integrators (the blend then carries the request from the joint controller's output).
+  const control::StimRequest* cop_request = nullptr;
+  if (joint) {
+    sp.closed_loop = false;
+    cop_request = &controller_.compute(sp, cop);
+    sp.closed_loop = true;
+  } else {
+    cop_request = &controller_.compute(sp, cop);
+  }
+  cop_status_ = cop_request->status;
+  c_ap_ = cop_request->c_ap;
+  c_ml_ = cop_request->c_ml;
+
+  std::span<const double> fresh = cop_request->pw_us;
+  if (joint) {
+    // The reference posture is the one measured when the joint controller takes over: the
+    // switch is only accepted in quiet standing, so that posture is one the subject holds, and
+    // PD about it starts with zero error (no kick). Seed 000's designed setpoint posture
+    // (its eq 4 reference) comes with the ANN work of issue 14.
+    if (!have_joint_reference_) {
+      joint_reference_ = joints_.angle;
+      have_joint_reference_ = true;
+    }
+    fresh = joint_controller_->compute(joint_reference_, joints_).allocation->pw_us;
+    request_closed_loop_ = true;
+  } else {
+    have_joint_reference_ = false;
+    request_closed_loop_ = cop_request->closed_loop;
+  }
+
+  // Bumpless: when the source changes, the new output starts where the request was and the
+  // difference fades linearly over blend_s (a source change mid-blend restarts from the
+  // blended request, so it is continuous too).
+  const config::ControllerMode source = joint ? config::ControllerMode::joint : config::ControllerMode::cop;
+  if (source != source_ && tick_count_ > 0) {
+    for (std::size_t i = 0; i < request_.size(); ++i) {
+      const double d = i < fresh.size() ? request_[i] - fresh[i] : 0.0;
+      blend_offset_[i] = std::isfinite(d) ? d : 0.0;
+    }
+    blending_ = true;
+    blend_from_ = source_;
+    blend_start_ = now;
+  }
+  source_ = source;
+  double keep = 0.0;  // share of the offset still applied
+  if (blending_) {
+    const double a = blend_duration_ > 0 ? double(now - blend_start_) / double(blend_duration_) : 1.0;
+    if (a >= 1.0) blending_ = false;
+    else keep = 1.0 - std::max(a, 0.0);
+  }
+  for (std::size_t i = 0; i < request_.size(); ++i) {
+    const double v = i < fresh.size() ? fresh[i] : std::numeric_limits<double>::quiet_NaN();
+    request_[i] = blending_ ? v + keep * blend_offset_[i] : v;
+  }
+  return request_;
+}
+
 void ControlLoop::read_sensors() {
   // A failed read leaves the previous sample in place; its stamp then ages, which is what the
   // staleness checks look at.
@@ -131,31 +237,36 @@ const TickRecord& ControlLoop::tick(Nanos now, const std::optional<states::Comma
                         check_context(now, cop));
   firing_.reset();
   in.pre_stand_failure = monitor_.pre_stand_failure();
+  in.joint_sensors_problem = joint_sensors_problem();
   states::Update u = states::update(now, decision_, in, monitor_.demand(), command, supervisor_);
   decision_ = std::move(u.decision);
   events_ = std::move(u.events);
 
   if (decision_.fire_pull) drivers_.actuator->play(*decision_.fire_pull);
 
-  const control::Setpoint sp = states::to_setpoint(decision_, now);
-  const control::StimRequest& request = controller_.compute(sp, cop);
+  control::Setpoint sp = states::to_setpoint(decision_, now);
+  const std::span<const double> request = controller_request(now, sp, cop);
 
   safety::InterlockContext ctx;
   ctx.now = now;
-  ctx.closed_loop = request.closed_loop;
+  ctx.closed_loop = request_closed_loop_;
+  ctx.floor_mode = blending_                                   ? safety::FloorMode::blend
+                   : source_ == config::ControllerMode::joint ? safety::FloorMode::joint
+                                                               : safety::FloorMode::cop;
   ctx.baseline_us = sp.baseline_us;
   ctx.zero_required = decision_.state == states::State::sit && !decision_.ramp;
   ctx.stim_off = decision_.state == states::State::fault &&
                  decision_.action == safety::FaultAction::stim_off;
   const bool no_stimulation = options_.stimulation == StimulationMode::none;
   const std::span<const double> wish = no_stimulation ? std::span<const double>(zero_request_)
-                                                      : std::span<const double>(request.pw_us);
+                                                      : request;
   safety::SafeStimCommand command_out = interlock_.apply(wish, ctx);
   // The independent re-check: a command that breaks an invariant is never written.
   safety::OutputCheck check;
   check.now = now;
   check.requested_pw_us = wish;
-  check.controller_invalid_setpoint = request.status == control::FeedbackStatus::held_invalid_setpoint;
+  check.controller_invalid_setpoint = source_ == config::ControllerMode::cop &&
+                                      cop_status_ == control::FeedbackStatus::held_invalid_setpoint;
   check.command = &command_out;
   check.clamps = interlock_.last_clamps();
   check.interlock = ctx;
@@ -178,13 +289,21 @@ const TickRecord& ControlLoop::tick(Nanos now, const std::optional<states::Comma
   record_.ramp = decision_.ramp;
   record_.action = decision_.action;
   record_.feedback_on = decision_.feedback_on;
-  record_.closed_loop = request.closed_loop;
+  record_.closed_loop = request_closed_loop_;
+  record_.controller = source_;
+  record_.blending = blending_;
+  record_.blend_from = blend_from_;
+  record_.has_joint_error = have_joint_reference_;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    record_.joint_error_rad[i] =
+        have_joint_reference_ ? joint_reference_[i] - joints_.angle[i] : 0.0;
+  }
   record_.cop_valid = cop.valid;
   // Exactly what the controller used (the filtered CoP when the seed 002 filter is on).
   record_.cop_mm = cop.valid ? controller_.feedback_cop_mm() : cop_mm;
   record_.target_mm = sp.target_mm;
-  record_.c_ap = request.c_ap;
-  record_.c_ml = request.c_ml;
+  record_.c_ap = c_ap_;
+  record_.c_ml = c_ml_;
   record_.clamped = command_out.clamped();
   monitor_.flags().active_list(record_.active_flags);
   record_.fz_left_n = plates_.left.wrench.fz;

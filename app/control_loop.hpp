@@ -4,6 +4,8 @@
 // is passed in so the caller chooses lock-step virtual time or a paced monotonic clock.
 #include <mutex>
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include "app/tick_record.hpp"
 #include "config/profile.hpp"
 #include "control/cop_controller.hpp"
+#include "control/pd_gravity.hpp"
 #include "drivers/estop_input.hpp"
 #include "drivers/interfaces.hpp"
 #include "safety/interlock.hpp"
@@ -73,6 +76,11 @@ class ControlLoop {
 
  private:
   void read_sensors();
+  // The request of the controller the Decision selects, blended from the previous source's
+  // over [control] blend_s when the source changes (bumpless switch, issue 14).
+  std::span<const double> controller_request(Nanos now, control::Setpoint& sp,
+                                             const control::CopMeasurement& cop);
+  std::optional<std::string> joint_sensors_problem() const;
   safety::CheckContext check_context(Nanos now, const control::CopMeasurement& cop) const;
 
   const config::Profile& profile_;
@@ -80,6 +88,23 @@ class ControlLoop {
   LoopOptions options_;
   states::SupervisorConfig supervisor_;
   control::CopController controller_;
+  // Seed 002 §IV.A PD + gravity for `joint` mode; empty when the profile cannot drive it
+  // (joint_unavailable_ says why, and `controller joint` is refused with it).
+  std::optional<control::PdGravity> joint_controller_;
+  std::string joint_unavailable_;
+  control::JointVector joint_reference_{};
+  bool have_joint_reference_ = false;
+  // Which controller's output the request follows, and the blend from the previous one's.
+  config::ControllerMode source_ = config::ControllerMode::cop;
+  bool blending_ = false;
+  Nanos blend_start_ = 0;
+  Nanos blend_duration_ = 0;
+  std::vector<double> blend_offset_;  // last request - new controller's first output
+  std::vector<double> request_;       // this tick's request before the interlock
+  bool request_closed_loop_ = false;
+  config::ControllerMode blend_from_ = config::ControllerMode::cop;
+  control::FeedbackStatus cop_status_ = control::FeedbackStatus::open_loop;
+  double c_ap_ = 0.0, c_ml_ = 0.0;
   safety::Interlock interlock_;
   safety::SafetyMonitor monitor_;
   MotionSignals signals_;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -25,6 +26,18 @@ void append_seconds(std::string& out, Nanos t) {
   fmt::format_to(std::back_inserter(out), "{}{}", negative ? "-" : "", a / 1'000'000'000ULL);
   if (digits > 0) fmt::format_to(std::back_inserter(out), ".{:0{}}", frac, digits);
 }
+// core/sensors.hpp's Joint, in its order, as the joint_err_<dof>_rad columns spell them.
+constexpr std::array<std::string_view, kJointCount> kJointNames{
+    "trunk_pitch", "r_ankle_pf", "l_ankle_pf", "r_knee_fe", "l_knee_fe",
+    "r_hip_fe",    "l_hip_fe",   "r_hip_ab",   "l_hip_ab"};
+
+void append_controller(std::string& out, const TickRecord& r) {
+  if (r.blending) {
+    out += config::to_string(r.blend_from);
+    out.push_back('>');
+  }
+  out += config::to_string(r.controller);
+}
 }  // namespace
 
 std::vector<std::string> CsvRecorder::columns(const config::Profile& profile) {
@@ -35,6 +48,10 @@ std::vector<std::string> CsvRecorder::columns(const config::Profile& profile) {
                              "walker_x_n", "walker_y_n", "walker_z_n", "pull_n",
                              "pull_dir",   "active_flags"};
   for (const config::Muscle& m : profile.muscles) c.push_back("pw_" + m.name);
+  // Issue 14's columns, after the older ones so that a reader by position of those still
+  // works: the controller driving the request, and the joint controller's error.
+  c.push_back("controller");
+  for (const std::string_view j : kJointNames) c.push_back("joint_err_" + std::string(j) + "_rad");
   return c;
 }
 
@@ -61,6 +78,13 @@ std::string format_record_row(const TickRecord& r) {
   s.push_back(',');
   s += r.active_flags;  // ';'-separated names: no comma can appear in it
   for (int pw : r.applied_pw_us) fmt::format_to(std::back_inserter(s), ",{}", pw);
+  s.push_back(',');
+  append_controller(s, r);
+  // Empty (read back as NaN) while no joint reference is held: there is no error to record.
+  for (const double e : r.joint_error_rad) {
+    s.push_back(',');
+    if (r.has_joint_error) append_number(s, e);
+  }
   return s;
 }
 

@@ -20,7 +20,8 @@ namespace {
 
 // The recorder's columns that hold words, not numbers (app/recorder.cpp); every other column
 // is a number column.
-constexpr std::string_view kTextColumns[] = {"state", "action", "pull_dir", "active_flags"};
+constexpr std::string_view kTextColumns[] = {"state", "action", "pull_dir", "active_flags",
+                                             "controller"};
 
 bool is_text_column(std::string_view name) {
   return std::find(std::begin(kTextColumns), std::end(kTextColumns), name) != std::end(kTextColumns);

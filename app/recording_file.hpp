@@ -61,7 +61,7 @@ class Recording {
   // A number column (t_s, cop_x_mm, walker_x_n, pw_r_gs, ...). Throws RecordingError
   // "<file>: no <column> column" when absent, or when the column holds text.
   const std::vector<double>& numbers(std::string_view column) const;
-  // A text column (state, action, pull_dir, active_flags). Throws like numbers().
+  // A text column (state, action, pull_dir, active_flags, controller). Throws like numbers().
   const std::vector<std::string>& text(std::string_view column) const;
   // SHA-256 of the CSV file's bytes, lower-case hex.
   const std::string& sha256() const { return sha256_; }

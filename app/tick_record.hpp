@@ -1,12 +1,15 @@
 #pragma once
 // Everything one control tick produced, as recorded and summarised. One row of --record.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "config/profile.hpp"
 #include "core/pull.hpp"
+#include "core/sensors.hpp"
 #include "core/time.hpp"
 #include "states/types.hpp"
 
@@ -20,6 +23,15 @@ struct TickRecord {
   safety::FaultAction action = safety::FaultAction::none;
   bool feedback_on = false;
   bool closed_loop = false;
+  // The controller whose output the request follows (issue 14), and while a switch blends,
+  // the one it blends from: recorded as "cop", "joint", or "cop>joint" / "joint>cop".
+  config::ControllerMode controller = config::ControllerMode::cop;
+  bool blending = false;
+  config::ControllerMode blend_from = config::ControllerMode::cop;
+  // The joint controller's error, reference - measured angle (rad), per core/sensors.hpp
+  // Joint; has_joint_error false (recorded as empty fields) when no joint reference is held.
+  bool has_joint_error = false;
+  std::array<double, kJointCount> joint_error_rad{};
 
   bool cop_valid = false;
   Vec2 cop_mm{};     // exactly what the controller used

@@ -24,6 +24,7 @@ constexpr double kBmiMin = 15.0, kBmiMax = 45.0;
 // §2.6.2); above 1 kHz the plates and stimulators of the seeds cannot follow.
 constexpr double kRateMinHz = 10.0, kRateMaxHz = 1000.0;
 constexpr double kRampMaxS = 60.0;
+constexpr double kBlendMaxS = 10.0;  // [control] blend_s
 // Table 3's largest gain is 15e-3 per mm; 0.1 per mm saturates C at 10 mm of error. A gain
 // above it almost certainly copies Table 3 without its x1e-3.
 constexpr double kGainMaxPerMm = 0.1;
@@ -75,7 +76,8 @@ void read_control(TableReader& root, ControlSettings& c) {
   const toml::table* t = root.table("control", Need::required);
   if (t == nullptr) return;
   TableReader r(*t, "control", root.problems(),
-                {"rate_hz", "sit_to_stand_s", "stand_to_sit_s", "posture_change_s", "cop_filter"});
+                {"rate_hz", "sit_to_stand_s", "stand_to_sit_s", "posture_change_s", "cop_filter",
+                 "mode", "blend_s"});
   if (auto v = r.number("rate_hz", Need::required)) {
     if (r.require_range("rate_hz", *v, kRateMinHz, kRateMaxHz, "Hz")) c.rate_hz = *v;
   }
@@ -100,6 +102,16 @@ void read_control(TableReader& root, ControlSettings& c) {
     } else {
       r.problem("cop_filter", "\"" + *v + "\"", "must be \"none\" or \"butterworth3_10hz\"");
     }
+  }
+  if (auto v = r.string("mode", Need::optional)) {
+    if (auto m = parse_controller_mode(*v)) c.mode = *m;
+    else r.problem("mode", "\"" + *v + "\"", "must be \"cop\" or \"joint\"");
+  }
+  if (auto v = r.number("blend_s", Need::optional)) {
+    // Long enough to spread a controller change over several ticks, short enough that the
+    // operator is not left with a mixture of two controllers for long.
+    if (*v > 0.0 && *v <= kBlendMaxS) c.blend_s = *v;
+    else r.problem("blend_s", render(*v), "must be > 0 and <= " + render(kBlendMaxS) + " s");
   }
 }
 

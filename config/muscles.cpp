@@ -137,6 +137,16 @@ void read_pulse_widths(TableReader& r, const SiteLimits& limits, Read& out) {
       }
     }
   }
+  // The joint mode's floor (issue 14): never above the CoP mode's, so selecting the joint
+  // controller can only widen the band downwards, never take a muscle the CoP mode may lower.
+  if (auto v = r.integer("joint_min_us", Need::optional)) {
+    if (out.p_norm_ok && (*v < 0 || *v > out.m.p_norm_us)) {
+      r.problem("joint_min_us", render(*v),
+                "must be in [0, p_norm_us = " + render(out.m.p_norm_us) + "]");
+    } else if (out.p_norm_ok) {
+      out.m.joint_min_us = static_cast<int>(*v);
+    }
+  }
 }
 
 void read_electrode_and_charge(TableReader& r, const SiteLimits& limits, Read& out) {
@@ -273,7 +283,7 @@ void read_muscles(const toml::array& muscles, const SiteLimits& limits, const Mo
     TableReader r(*t, named ? "muscle[" + name_node->get() + "]" : index_path, problems,
                   {"name", "channel", "function", "plane", "direction", "p_norm_us", "p_max_us",
                    "lean_p_norm_us", "amplitude_ma", "electrode", "electrode_area_mm2",
-                   "threshold_us", "saturation_us", "strength_scale"});
+                   "threshold_us", "saturation_us", "strength_scale", "joint_min_us"});
     Read read;
     if (auto name = r.string("name", Need::required)) {
       if (named) {

@@ -41,6 +41,20 @@ std::string to_string(CopFilter f) {
   return "?";
 }
 
+std::string to_string(ControllerMode m) {
+  switch (m) {
+    case ControllerMode::cop: return "cop";
+    case ControllerMode::joint: return "joint";
+  }
+  return "?";
+}
+
+std::optional<ControllerMode> parse_controller_mode(std::string_view s) {
+  if (s == "cop") return ControllerMode::cop;
+  if (s == "joint") return ControllerMode::joint;
+  return std::nullopt;
+}
+
 bool within_shannon_limit(double charge_uc, double area_mm2, double k) {
   if (!std::isfinite(charge_uc) || !std::isfinite(area_mm2) || !(area_mm2 > 0.0)) return false;
   if (charge_uc <= 0.0) return true;  // no charge, no density: nothing to limit

@@ -1,8 +1,10 @@
 #pragma once
 // A subject profile and the site limits, as loaded and validated from TOML. Plain data: the
 // pure core (control/, states/, safety/) reads these and never sees TOML.
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -33,6 +35,11 @@ struct Muscle {
   // sim/muscle_table.cpp defines them): a model parameter that stance-design identify fits,
   // bounded by config/model_bounds.toml. 1 = seed 000 Table I's strength.
   double strength_scale = 1.0;
+  // Lowest PW the interlock lets the joint controller send ([control] mode = "joint"):
+  // seed 000 holds no muscle at a constant level, so a profile may go down to 0. Absent: the
+  // muscle's p_norm_us, the CoP mode's closed-loop floor. In [0, p_norm_us].
+  std::optional<int> joint_min_us;
+  int joint_floor_us() const { return joint_min_us.value_or(p_norm_us); }
 };
 
 // The simulated subject's arms on the walker (sim/upper_extremity.hpp, seed 000 §II.E): free
@@ -77,12 +84,20 @@ struct PidGains {
 
 enum class CopFilter { none, butterworth3_10hz };
 
+// Which feedback controller the supervisor runs in closed loop (design.md "Controllers"):
+// seed 001's CoP controller or a joint-feedback controller (seed 002 §IV.A PD + gravity).
+enum class ControllerMode : std::uint8_t { cop, joint };
+
 struct ControlSettings {
   double rate_hz = 100.0;
   double sit_to_stand_s = 3.0;   // design.md default ramp durations
   double stand_to_sit_s = 3.0;
   double posture_change_s = 2.0;
   CopFilter cop_filter = CopFilter::none;  // seed 002 §III filter, off by default
+  ControllerMode mode = ControllerMode::cop;  // the controller a session starts with
+  // Bumpless switch between controllers: the new one's share of the request rises linearly
+  // from 0 to 1 over this time (issue 14). In (0, 10] s.
+  double blend_s = 0.5;
 };
 
 struct Pulls {  // seed 001 §2.6.2, % body weight
@@ -155,6 +170,8 @@ std::string to_string(MuscleFunction f);
 std::string to_string(Plane p);
 std::string to_string(Electrode e);
 std::string to_string(CopFilter f);
+std::string to_string(ControllerMode m);  // "cop", "joint"
+std::optional<ControllerMode> parse_controller_mode(std::string_view s);
 
 // Charge per phase in µC of `amplitude_ma` for `pw_us`: mA x µs = nC.
 constexpr double charge_per_phase_uc(double amplitude_ma, double pw_us) {

@@ -21,6 +21,26 @@ std::string_view to_string(ClampRule r) {
   return "?";
 }
 
+std::string_view to_string(FloorMode m) {
+  switch (m) {
+    case FloorMode::cop: return "cop";
+    case FloorMode::joint: return "joint";
+    case FloorMode::blend: return "blend";
+  }
+  return "?";
+}
+
+double closed_loop_floor_us(FloorMode mode, bool controlled, double baseline_us,
+                            double joint_floor_us) {
+  const double base = std::isfinite(baseline_us) ? baseline_us : -1.0;
+  switch (mode) {
+    case FloorMode::cop: return controlled ? base : -1.0;
+    case FloorMode::joint: return joint_floor_us;
+    case FloorMode::blend: return controlled ? std::min(base, joint_floor_us) : -1.0;
+  }
+  return -1.0;
+}
+
 bool charge_within_limits(const ChannelBounds& b, int pw_us) {
   const double q = config::charge_per_phase_uc(b.amplitude_ma, pw_us);
   if (!(q <= b.charge_max_uc)) return false;
@@ -50,8 +70,10 @@ Interlock::Interlock(const config::Profile& profile)
                 config::to_string(m.electrode) + " limit " + std::to_string(e.amplitude_max_ma) +
                 " mA");
     require(m.p_max_us >= 0, who + ": p_max_us must be >= 0");
+    require(m.joint_floor_us() >= 0 && m.joint_floor_us() <= m.p_norm_us,
+            who + ": joint_min_us must be in [0, p_norm_us]");
     ChannelBounds b{m.channel, std::min(m.p_max_us, profile.limits.hardware_pw_max_us),
-                    m.amplitude_ma, m.function == config::MuscleFunction::controlled,
+                    m.joint_floor_us(), m.amplitude_ma, m.function == config::MuscleFunction::controlled,
                     e.charge_max_uc, m.electrode_area_mm2};
     // The largest whole µs whose charge passes the same test the per-tick check applies, so
     // the two can never disagree by a rounding error.
@@ -104,10 +126,14 @@ SafeStimCommand Interlock::apply(std::span<const double> requested, const Interl
         pw = b.ceiling_us;
         note(ClampRule::above_ceiling, pw);
       }
-      if (ctx.closed_loop && b.controlled && i < ctx.baseline_us.size() &&
-          std::isfinite(ctx.baseline_us[i])) {
+      const double floor_wish =
+          ctx.closed_loop ? closed_loop_floor_us(ctx.floor_mode, b.controlled,
+                                                 i < ctx.baseline_us.size() ? ctx.baseline_us[i] : -1.0,
+                                                 b.joint_floor_us)
+                          : -1.0;
+      if (floor_wish >= 0.0) {
         const int floor_us =
-            static_cast<int>(std::lround(std::clamp(ctx.baseline_us[i], 0.0, double(b.ceiling_us))));
+            static_cast<int>(std::lround(std::clamp(floor_wish, 0.0, double(b.ceiling_us))));
         if (pw < floor_us) {
           pw = floor_us;
           note(ClampRule::below_closed_loop_floor, pw);

@@ -3,7 +3,12 @@
 // invariants"). It is the only producer of SafeStimCommand. Whatever it is asked for, what it
 // emits satisfies, per channel:
 //   - 0 <= PW <= min(p_max of the muscle, hardware max, charge ceiling); never NaN;
-//   - in closed-loop states, controlled muscles within [p_norm (the ramping baseline), p_max];
+//   - in closed-loop states, a floor that depends on the controller running (issue 14):
+//       cop mode:   controlled muscles within [p_norm (the ramping baseline), p_max];
+//       joint mode: every muscle within [joint_min_us (default p_norm), p_max], because the
+//                   joint controller drives every muscle and may lower them (seed 000);
+//       a blend between the two: the lower of the two floors on controlled muscles, nothing
+//                   more on postural ones (the blend of two outputs is above the lower floor);
 //   - amplitude equals the configured constant (checked against the electrode type's limit at
 //     construction);
 //   - amplitude x PW <= the electrode type's charge-per-phase limit, and within Shannon's
@@ -28,10 +33,23 @@
 
 namespace stance::safety {
 
+// Which closed-loop floor applies (see the header comment). The control loop says which
+// controller's output it sends; the interlock keeps no controller state of its own.
+enum class FloorMode : std::uint8_t { cop, joint, blend };
+std::string_view to_string(FloorMode m);
+
+// The closed-loop floor of one muscle, or a negative value for none. `joint_floor_us` is the
+// muscle's config::Muscle::joint_floor_us(). Shared by the interlock and the tests' oracle;
+// safety/invariants.cpp re-derives it on its own.
+double closed_loop_floor_us(FloorMode mode, bool controlled, double baseline_us,
+                            double joint_floor_us);
+
 struct InterlockContext {
   Nanos now = 0;
-  // Closed loop: controlled muscles are bounded below by the baseline (eq 8's p_norm).
+  // Closed loop: controlled muscles are bounded below by the baseline (eq 8's p_norm), or
+  // every muscle by its joint_min_us in joint mode (floor_mode).
   bool closed_loop = false;
+  FloorMode floor_mode = FloorMode::cop;
   std::span<const double> baseline_us;  // per muscle, profile order; used when closed_loop
   bool zero_required = false;  // `sit` outside its ramp: every PW must be 0
   bool stim_off = false;       // emergency: every PW to 0 now, slew limit exempt
@@ -59,6 +77,7 @@ struct ClampNote {
 struct ChannelBounds {
   int channel = 0;
   int ceiling_us = 0;  // min(p_max, hardware max, charge ceiling)
+  int joint_floor_us = 0;  // the muscle's joint_min_us (default p_norm_us)
   double amplitude_ma = 0.0;
   bool controlled = false;
   double charge_max_uc = 0.0;  // per phase: the electrode type's limit

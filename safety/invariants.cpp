@@ -28,7 +28,8 @@ InvariantChecker::InvariantChecker(const config::Profile& profile)
     const config::ElectrodeLimits& e = profile.limits.of(m.electrode);
     limits_.push_back({m.channel, std::min(m.p_max_us, profile.limits.hardware_pw_max_us),
                        m.amplitude_ma, e.amplitude_max_ma, e.charge_max_uc, m.electrode_area_mm2,
-                       m.function == config::MuscleFunction::controlled, m.name});
+                       m.function == config::MuscleFunction::controlled, m.name,
+                       m.joint_floor_us()});
   }
   previous_pw_.assign(limits_.size(), 0);
   violations_.reserve(limits_.size());
@@ -91,14 +92,28 @@ const std::vector<InvariantViolation>& InvariantChecker::check(const SafeStimCom
               "changed by " + std::to_string(step) + " us in " + detail::ms(elapsed) +
                   " (limit " + detail::fixed(slew_us_per_s_, 0) + " us/s)");
     }
-    if (!zero_demanded && ctx.closed_loop && l.controlled && i < ctx.baseline_us.size() &&
-        std::isfinite(ctx.baseline_us[i])) {
-      const double floor_us = std::min(std::max(ctx.baseline_us[i], 0.0), double(l.pw_max_us));
+    // The floor by controller (interlock.hpp): the CoP mode's baseline on controlled muscles,
+    // the joint mode's joint_min_us on every muscle, the lower of both during a blend.
+    const bool has_base = i < ctx.baseline_us.size() && std::isfinite(ctx.baseline_us[i]);
+    const double base = has_base ? ctx.baseline_us[i] : 0.0;
+    bool floored = false;
+    double floor_wish = 0.0;
+    switch (ctx.floor_mode) {
+      case FloorMode::cop: floored = l.controlled && has_base; floor_wish = base; break;
+      case FloorMode::joint: floored = true; floor_wish = l.joint_floor_us; break;
+      case FloorMode::blend:
+        floored = l.controlled && has_base;
+        floor_wish = std::min(base, double(l.joint_floor_us));
+        break;
+    }
+    if (!zero_demanded && ctx.closed_loop && floored) {
+      const double floor_us = std::min(std::max(floor_wish, 0.0), double(l.pw_max_us));
       const int floor_pw = static_cast<int>(std::lround(floor_us));
       const bool rising_at_limit = step > 0 && step == static_cast<int>(budget);
       if (pw < floor_pw && !rising_at_limit) {
         violate(i, Invariant::closed_loop_floor,
-                pw_text() + " below the baseline " + std::to_string(floor_pw) + " us in closed loop");
+                pw_text() + " below the " + std::string(to_string(ctx.floor_mode)) +
+                    " floor " + std::to_string(floor_pw) + " us in closed loop");
       }
     }
   }

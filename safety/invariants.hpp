@@ -13,7 +13,9 @@
 //   charge        - amplitude x PW within the electrode type's charge limit (and Shannon's
 //                   k = 1.85 where the profile gives the electrode's area);
 //   stim_off / zero_in_sit - PW 0;
-//   closed_loop_floor - controlled muscles in closed loop at or above the baseline, or
+//   closed_loop_floor - in closed loop at or above the floor of the controller running
+//                   (interlock.hpp: cop = the baseline on controlled muscles, joint = every
+//                   muscle's joint_min_us, blend = the lower of both on controlled ones), or
 //                   rising toward it at exactly the slew limit;
 //   slew          - |PW - previous written PW| <= slew limit x elapsed, except changes to 0
 //                   demanded by stim_off or zero_in_sit.
@@ -67,6 +69,7 @@ class InvariantChecker {
     std::optional<double> area_mm2;
     bool controlled;
     std::string name;
+    int joint_floor_us;  // the joint mode's closed-loop floor (joint_min_us, default p_norm)
   };
   void violate(std::size_t i, Invariant inv, std::string detail);
 

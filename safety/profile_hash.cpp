@@ -71,6 +71,8 @@ std::uint64_t profile_hash(const config::Profile& p) {
   h.real(p.control.stand_to_sit_s);
   h.real(p.control.posture_change_s);
   h.integer(static_cast<int>(p.control.cop_filter));
+  h.integer(static_cast<int>(p.control.mode));
+  h.real(p.control.blend_s);
   for (const config::PidGains* g : {&p.gains_ap, &p.gains_ml}) {
     h.real(g->kp);
     h.real(g->kd);
@@ -106,6 +108,7 @@ std::uint64_t profile_hash(const config::Profile& p) {
     h.optional(m.electrode_area_mm2, [&](double v) { h.real(v); });
     h.integer(m.threshold_us);
     h.integer(m.saturation_us);
+    h.optional(m.joint_min_us, [&](int v) { h.integer(v); });
   }
   h.vec(p.plates.left_center_m);
   h.vec(p.plates.right_center_m);

@@ -14,7 +14,7 @@ namespace {
 
 constexpr std::string_view kGrammar =
     "stand, sit, lean <posture>, erect, pull <FO|BA|RI|LE> [<pct_bw>], feedback on|off, ack, "
-    "estop";
+    "estop, controller cop|joint";
 
 std::vector<std::string_view> split_words(std::string_view line) {
   std::vector<std::string_view> words;
@@ -102,6 +102,15 @@ ParsedCommand parse_command(std::string_view line) {
     return ok(c);
   }
 
+  if (word == "controller") {
+    const auto mode = words.size() == 2 ? config::parse_controller_mode(words[1]) : std::nullopt;
+    if (!mode) return error("'controller' needs 'cop' or 'joint', got " + quoted(extra_words(words, 1)));
+    Command c;
+    c.kind = Command::Kind::controller;
+    c.controller = *mode;
+    return ok(c);
+  }
+
   if (word == "pull") {
     if (words.size() < 2 || words.size() > 3) {
       return error("'pull' needs a direction (FO, BA, RI, LE) and optionally a magnitude in % "
@@ -147,6 +156,7 @@ std::string to_string(const Command& c) {
     case Command::Kind::feedback: return c.feedback_on ? "feedback on" : "feedback off";
     case Command::Kind::ack: return "ack";
     case Command::Kind::estop: return "estop";
+    case Command::Kind::controller: return "controller " + config::to_string(c.controller);
     case Command::Kind::pull: {
       std::string s = "pull ";
       s += to_string(c.direction);

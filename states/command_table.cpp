@@ -21,6 +21,7 @@ enum class Action : std::uint8_t {
   ack,
   estop,
   controlled_sit,  // sit while in fault: ramp down, still fault
+  select_controller,  // cop | joint, quiet standing only
 };
 
 struct Cell {
@@ -31,29 +32,30 @@ constexpr Cell go(Action a) { return {a, ReasonCode::none}; }
 constexpr Cell no(ReasonCode r) { return {Action::refuse, r}; }
 
 constexpr std::size_t kStates = static_cast<std::size_t>(State::count);
-constexpr std::size_t kCommands = 8;  // Command::Kind stand .. estop
+constexpr std::size_t kCommands = 9;  // Command::Kind stand .. controller
 
 using enum ReasonCode;
 // Columns in Command::Kind order:  stand  sit  lean P  erect  pull  feedback  ack  estop
+//                                  controller
 constexpr std::array<std::array<Cell, kCommands>, kStates> kMatrix = {{
     /* sit         */ {go(Action::stand_up), no(refused_seated), no(refused_seated),
                        no(refused_seated), no(refused_seated), go(Action::set_feedback),
-                       no(refused_no_fault), go(Action::estop)},
+                       no(refused_no_fault), go(Action::estop), no(refused_not_quiet)},
     /* stand       */ {no(refused_standing), go(Action::sit_down), go(Action::lean),
                        no(refused_erect), go(Action::pull), go(Action::set_feedback),
-                       no(refused_no_fault), go(Action::estop)},
+                       no(refused_no_fault), go(Action::estop), go(Action::select_controller)},
     /* lean-target */ {no(refused_standing), go(Action::sit_down), go(Action::lean),
                        go(Action::erect), go(Action::pull), go(Action::set_feedback),
-                       no(refused_no_fault), go(Action::estop)},
+                       no(refused_no_fault), go(Action::estop), go(Action::select_controller)},
     /* perturbed   */ {no(refused_disturbed), go(Action::sit_down), no(refused_disturbed),
                        no(refused_disturbed), no(refused_disturbed), go(Action::set_feedback),
-                       no(refused_no_fault), go(Action::estop)},
+                       no(refused_no_fault), go(Action::estop), no(refused_not_quiet)},
     /* recovery    */ {no(refused_disturbed), go(Action::sit_down), no(refused_disturbed),
                        no(refused_disturbed), no(refused_disturbed), go(Action::set_feedback),
-                       no(refused_no_fault), go(Action::estop)},
+                       no(refused_no_fault), go(Action::estop), no(refused_not_quiet)},
     /* fault       */ {no(refused_ack_first), go(Action::controlled_sit), no(refused_ack_first),
                        no(refused_ack_first), no(refused_fault), no(refused_fault),
-                       go(Action::ack), go(Action::estop)},
+                       go(Action::ack), go(Action::estop), no(refused_not_quiet)},
 }};
 
 // The matrix's words first, then what the operator can do about it.
@@ -66,6 +68,8 @@ std::string refusal_text(ReasonCode r) {
     case refused_fault: return "fault: not available until the fault is acknowledged";
     case refused_ack_first: return "ack first: the fault is latched";
     case refused_no_fault: return "no fault: nothing to acknowledge";
+    case refused_not_quiet:
+      return "not quiet standing: the controller can be changed in stand or lean-target only";
     default: return std::string(to_string(r));
   }
 }
@@ -180,6 +184,30 @@ void ack(Tick& t) {
              Event::Kind::fault_cleared);
 }
 
+// Quiet standing only (the matrix admits stand and lean-target; a ramp is refused here):
+// the control loop blends the two controllers' outputs over blend_s, which keeps the
+// request continuous only while the baseline and target are still.
+void select_controller(Tick& t, const Command& cmd) {
+  const std::string name = config::to_string(cmd.controller);
+  if (t.d.ramp) {
+    refuse(t, refused_not_quiet,
+           "not quiet standing: wait until the " + std::string(to_string(t.d.ramp_kind)) +
+               " ramp finishes");
+    return;
+  }
+  if (cmd.controller == config::ControllerMode::joint && t.in.joint_sensors_problem) {
+    refuse(t, refused_joint_sensors, "joint sensors: " + *t.in.joint_sensors_problem);
+    return;
+  }
+  if (cmd.controller == t.d.controller) {
+    transition(t, t.d.state, Reason{command_controller, "controller " + name + ": already running"});
+    return;
+  }
+  t.d.controller = cmd.controller;
+  t.d.controller_since = t.now;
+  transition(t, t.d.state, Reason{command_controller, "controller " + name + ": blending in"});
+}
+
 void controlled_sit(Tick& t) {
   Decision& d = t.d;
   // The operator chose to sit: the latched action becomes at least controlled_sit, so ack
@@ -209,6 +237,7 @@ void handle_command(Tick& t, const Command& cmd) {
       latch_fault(t, safety::FaultAction::stim_off, Reason{command_estop, "estop: stimulation off now"});
       break;
     case Action::controlled_sit: controlled_sit(t); break;
+    case Action::select_controller: select_controller(t, cmd); break;
   }
   t.command_text.clear();
 }

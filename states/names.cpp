@@ -34,6 +34,7 @@ std::string_view to_string(ReasonCode r) {
     case ReasonCode::command_feedback: return "command_feedback";
     case ReasonCode::command_ack: return "command_ack";
     case ReasonCode::command_estop: return "command_estop";
+    case ReasonCode::command_controller: return "command_controller";
     case ReasonCode::disturbance_detected: return "disturbance_detected";
     case ReasonCode::disturbance_ended: return "disturbance_ended";
     case ReasonCode::settled: return "settled";
@@ -55,6 +56,8 @@ std::string_view to_string(ReasonCode r) {
     case ReasonCode::refused_unknown_posture: return "refused_unknown_posture";
     case ReasonCode::refused_bad_argument: return "refused_bad_argument";
     case ReasonCode::refused_ramping: return "refused_ramping";
+    case ReasonCode::refused_not_quiet: return "refused_not_quiet";
+    case ReasonCode::refused_joint_sensors: return "refused_joint_sensors";
   }
   return "?";
 }

@@ -294,6 +294,7 @@ Decision initial_decision(const SupervisorConfig& cfg, bool feedback_on) {
   d.target_from_mm = cfg.posture_target_mm.at(cfg.erect_index);
   d.target_to_mm = d.target_from_mm;
   d.feedback_on = feedback_on;
+  d.controller = cfg.initial_controller;
   return d;
 }
 

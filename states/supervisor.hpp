@@ -33,6 +33,9 @@ struct SupervisorInputs {
   bool actuator_busy = false;    // the actuator announcing a pull
   bool stimulation_at_zero = false;  // every channel reports 0 as applied (needed by ack -> sit)
   std::optional<std::string> pre_stand_failure;  // name of the failing pre-stand check
+  // Why the joint controller cannot run now (joint sensors absent, stale, not finite), or
+  // empty: `controller joint` is refused while this is set.
+  std::optional<std::string> joint_sensors_problem;
 };
 
 struct Update {
@@ -40,7 +43,8 @@ struct Update {
   std::vector<Event> events;
 };
 
-// Seated, every baseline 0, erect posture and target; feedback as the operator set it.
+// Seated, every baseline 0, erect posture and target; feedback as the operator set it; the
+// profile's controller ([control] mode).
 Decision initial_decision(const SupervisorConfig& cfg, bool feedback_on);
 
 Update update(Nanos now, const Decision& last, const SupervisorInputs& in,

@@ -94,6 +94,7 @@ SupervisorConfig make_supervisor_config(const config::Profile& profile) {
   c.sit_to_stand = ramp_duration(profile.control.sit_to_stand_s, "sit_to_stand_s");
   c.stand_to_sit = ramp_duration(profile.control.stand_to_sit_s, "stand_to_sit_s");
   c.posture_change = ramp_duration(profile.control.posture_change_s, "posture_change_s");
+  c.initial_controller = profile.control.mode;
 
   c.weight_n = profile.subject.mass_kg * kGravity;
   c.pulls = profile.pulls;

@@ -55,6 +55,7 @@ struct SupervisorConfig {
   Nanos sit_to_stand = from_seconds(3.0);  // design.md default ramp durations
   Nanos stand_to_sit = from_seconds(3.0);
   Nanos posture_change = from_seconds(2.0);
+  config::ControllerMode initial_controller = config::ControllerMode::cop;  // [control] mode
 
   double weight_n = 0.0;  // pull force = pct / 100 * weight
   config::Pulls pulls;    // protocol magnitudes per direction, % BW (seed 001 §2.6.2)

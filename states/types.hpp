@@ -10,6 +10,7 @@
 
 #include "core/geometry.hpp"
 #include "core/pull.hpp"
+#include "config/profile.hpp"
 #include "core/time.hpp"
 #include "safety/fault_action.hpp"
 
@@ -22,12 +23,13 @@ std::optional<State> parse_state(std::string_view s);
 using safety::FaultAction;
 
 struct Command {
-  enum class Kind : std::uint8_t { stand, sit, lean, erect, pull, feedback, ack, estop };
+  enum class Kind : std::uint8_t { stand, sit, lean, erect, pull, feedback, ack, estop, controller };
   Kind kind = Kind::estop;
   std::string posture;                          // lean
   PullDirection direction = PullDirection::fo;  // pull
   double pct_bw = 0.0;                          // pull
   bool feedback_on = false;                     // feedback
+  config::ControllerMode controller = config::ControllerMode::cop;  // controller
   // pull without a magnitude: use the profile's protocol magnitude for `direction`
   // (seed 001 §2.6.2 ran fixed per-direction magnitudes per subject).
   bool protocol_magnitude = false;
@@ -38,7 +40,8 @@ struct ParsedCommand {
   std::optional<Command> command;
   std::string error;  // names what was wrong when command is empty
 };
-// "stand", "sit", "lean forward-right", "erect", "pull FO 3", "feedback on", "ack", "estop".
+// "stand", "sit", "lean forward-right", "erect", "pull FO 3", "feedback on", "ack", "estop",
+// "controller cop|joint".
 ParsedCommand parse_command(std::string_view line);
 
 enum class ReasonCode : std::uint16_t {
@@ -52,6 +55,7 @@ enum class ReasonCode : std::uint16_t {
   command_feedback,
   command_ack,
   command_estop,
+  command_controller,
   disturbance_detected,
   disturbance_ended,
   settled,
@@ -74,6 +78,10 @@ enum class ReasonCode : std::uint16_t {
   refused_unknown_posture,
   refused_bad_argument,
   refused_ramping,  // pull while a ramp is running: seed 001 §2.6.1 pulls only at quiet stance
+  // controller cop|joint outside quiet standing (stand or lean-target, no ramp): a switch
+  // blends two controllers' outputs, which is only bumpless while neither is moving fast.
+  refused_not_quiet,
+  refused_joint_sensors,  // controller joint while the joint sensors are missing or failed
 };
 std::string_view to_string(ReasonCode r);
 
@@ -121,6 +129,11 @@ struct Decision {
   std::size_t posture = 0;    // index into Profile::postures of the posture held or ramped to
   bool feedback_on = false;   // operator's choice; the controller also needs a closed-loop state
   bool feedback_frozen = false;  // hold_baseline: feedback output ignored, baseline only
+  // The closed-loop controller the operator selected ([control] mode, `controller` command)
+  // and when it was last changed (-1: the profile's, never changed). The control loop blends
+  // from the previous controller over [control] blend_s from that time.
+  config::ControllerMode controller = config::ControllerMode::cop;
+  Nanos controller_since = -1;
 
   State resume_state = State::stand;  // perturbed/recovery return here
   Nanos disturbance_since = -1;       // onset of the disturbance being handled (-1: none)

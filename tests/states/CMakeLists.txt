@@ -9,5 +9,6 @@ stance_add_test(test_states
     test_faults.cpp
     test_setpoint.cpp
     test_safety_basics.cpp
+    test_controller_command.cpp
   LIBS stance_states
   LABELS unit)

@@ -87,6 +87,8 @@ inline void expect_same_decision(const Decision& a, const Decision& b) {
   EXPECT_EQ(a.fire_pull.has_value(), b.fire_pull.has_value());
   EXPECT_EQ(a.closed_loop, b.closed_loop);
   EXPECT_EQ(a.reset_integrators, b.reset_integrators);
+  EXPECT_EQ(a.controller, b.controller);
+  EXPECT_EQ(a.controller_since, b.controller_since);
 }
 
 inline const Event* find_event(const std::vector<Event>& events, Event::Kind kind) {

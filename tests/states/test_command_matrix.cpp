@@ -1,4 +1,4 @@
-// design.md's command matrix, every cell: 6 states x 8 commands. Each row walks the
+// design.md's command matrix, every cell: 6 states x 9 commands. Each row walks the
 // supervisor into the state by stepping time, sends the command, and checks the cell:
 // the state reached and the reason, or the refusal reason with nothing changed.
 #include "bench.hpp"
@@ -31,6 +31,7 @@ const Cell kMatrix[] = {
     {kSit, "feedback off", kSit, command_feedback},
     {kSit, "ack", std::nullopt, refused_no_fault},
     {kSit, "estop", kFault, command_estop},
+    {kSit, "controller joint", std::nullopt, refused_not_quiet},
     // stand
     {kStand, "stand", std::nullopt, refused_standing},
     {kStand, "sit", kSit, command_sit},
@@ -40,6 +41,7 @@ const Cell kMatrix[] = {
     {kStand, "feedback off", kStand, command_feedback},
     {kStand, "ack", std::nullopt, refused_no_fault},
     {kStand, "estop", kFault, command_estop},
+    {kStand, "controller joint", kStand, command_controller},
     // lean-target (reached by leaning forward)
     {kLean, "stand", std::nullopt, refused_standing},
     {kLean, "sit", kSit, command_sit},
@@ -49,6 +51,7 @@ const Cell kMatrix[] = {
     {kLean, "feedback off", kLean, command_feedback},
     {kLean, "ack", std::nullopt, refused_no_fault},
     {kLean, "estop", kFault, command_estop},
+    {kLean, "controller joint", kLean, command_controller},
     // perturbed
     {kPert, "stand", std::nullopt, refused_disturbed},
     {kPert, "sit", kSit, command_sit},
@@ -58,6 +61,7 @@ const Cell kMatrix[] = {
     {kPert, "feedback off", kPert, command_feedback},
     {kPert, "ack", std::nullopt, refused_no_fault},
     {kPert, "estop", kFault, command_estop},
+    {kPert, "controller joint", std::nullopt, refused_not_quiet},
     // recovery
     {kRec, "stand", std::nullopt, refused_disturbed},
     {kRec, "sit", kSit, command_sit},
@@ -67,6 +71,7 @@ const Cell kMatrix[] = {
     {kRec, "feedback off", kRec, command_feedback},
     {kRec, "ack", std::nullopt, refused_no_fault},
     {kRec, "estop", kFault, command_estop},
+    {kRec, "controller joint", std::nullopt, refused_not_quiet},
     // fault (hold_baseline, cause cleared)
     {kFault, "stand", std::nullopt, refused_ack_first},
     {kFault, "sit", kFault, command_sit},
@@ -76,6 +81,7 @@ const Cell kMatrix[] = {
     {kFault, "feedback off", std::nullopt, refused_fault},
     {kFault, "ack", kStand, command_ack},
     {kFault, "estop", kFault, command_estop},
+    {kFault, "controller joint", std::nullopt, refused_not_quiet},
 };
 
 class CommandMatrix : public Supervisor, public ::testing::WithParamInterface<Cell> {};
@@ -112,13 +118,14 @@ TEST_P(CommandMatrix, Cell) {
 INSTANTIATE_TEST_SUITE_P(DesignMd, CommandMatrix, ::testing::ValuesIn(kMatrix));
 
 TEST(CommandMatrixTable, CoversEveryStateAndCommand) {
-  bool seen[static_cast<int>(State::count)][8] = {};
+  constexpr int kCommands = 9;
+  bool seen[static_cast<int>(State::count)][kCommands] = {};
   for (const Cell& c : kMatrix) {
     const auto kind = parse(c.command).kind;
     seen[static_cast<int>(c.from)][static_cast<int>(kind)] = true;
   }
   for (int s = 0; s < static_cast<int>(State::count); ++s) {
-    for (int k = 0; k < 8; ++k) EXPECT_TRUE(seen[s][k]) << "state " << s << " command " << k;
+    for (int k = 0; k < kCommands; ++k) EXPECT_TRUE(seen[s][k]) << "state " << s << " command " << k;
   }
 }
 
