@@ -165,30 +165,47 @@ std::span<const double> ControlLoop::controller_request(Nanos now, control::Setp
     request_closed_loop_ = cop_request->closed_loop;
   }
 
-  // Bumpless: when the source changes, the new output starts where the request was and the
-  // difference fades linearly over blend_s (a source change mid-blend restarts from the
-  // blended request, so it is continuous too).
+  // Bumpless (issue 14): when the source changes, the request starts where it was and follows
+  // a target that moves linearly from the old controller's last output to the new one's live
+  // output over blend_s, changing by at most kBlendStepUs per channel per tick. The blend ends
+  // once blend_s has passed and the new output is within one step of the request, so its end
+  // is no step either; a new output that keeps jumping by more than that (see the report of
+  // issue 14 on PdGravity's output) keeps the blend, and the recording says so. A source change
+  // mid-blend starts again from the request as it is.
   const config::ControllerMode source = joint ? config::ControllerMode::joint : config::ControllerMode::cop;
   if (source != source_ && tick_count_ > 0) {
-    for (std::size_t i = 0; i < request_.size(); ++i) {
-      const double d = i < fresh.size() ? request_[i] - fresh[i] : 0.0;
-      blend_offset_[i] = std::isfinite(d) ? d : 0.0;
-    }
+    blend_offset_ = request_;  // the old output the target starts from
     blending_ = true;
     blend_from_ = source_;
     blend_start_ = now;
   }
   source_ = source;
-  double keep = 0.0;  // share of the offset still applied
-  if (blending_) {
-    const double a = blend_duration_ > 0 ? double(now - blend_start_) / double(blend_duration_) : 1.0;
-    if (a >= 1.0) blending_ = false;
-    else keep = 1.0 - std::max(a, 0.0);
+  if (!blending_) {
+    for (std::size_t i = 0; i < request_.size(); ++i) {
+      request_[i] = i < fresh.size() ? fresh[i] : std::numeric_limits<double>::quiet_NaN();
+    }
+    return request_;
+  }
+  const double a = blend_duration_ > 0
+                       ? std::clamp(double(now - blend_start_) / double(blend_duration_), 0.0, 1.0)
+                       : 1.0;
+  bool caught_up = a >= 1.0;
+  for (std::size_t i = 0; i < request_.size() && caught_up; ++i) {
+    caught_up = i < fresh.size() && std::fabs(fresh[i] - request_[i]) <= kBlendStepUs;
   }
   for (std::size_t i = 0; i < request_.size(); ++i) {
     const double v = i < fresh.size() ? fresh[i] : std::numeric_limits<double>::quiet_NaN();
-    request_[i] = blending_ ? v + keep * blend_offset_[i] : v;
+    if (caught_up) {
+      request_[i] = v;
+      continue;
+    }
+    const double target = (1.0 - a) * blend_offset_[i] + a * v;
+    // A non-finite output holds the request where it is (the interlock would hold it too).
+    if (std::isfinite(target) && std::isfinite(request_[i])) {
+      request_[i] += std::clamp(target - request_[i], -kBlendStepUs, kBlendStepUs);
+    }
   }
+  if (caught_up) blending_ = false;
   return request_;
 }
 

@@ -48,6 +48,9 @@ class ControlLoop {
   const config::Profile& profile() const { return profile_; }
   const TickRecord& last() const { return record_; }
   const MotionSignals& signals() const { return signals_; }
+  // The request of the last tick before the interlock (per muscle, profile order, µs): the
+  // controller's output, blended across a controller switch.
+  const std::vector<double>& request() const { return request_; }
 
   // --- safety (safety/monitor.hpp): the checks' flags and demand of the last tick.
   const safety::SafetyMonitor& safety() const { return monitor_; }
@@ -99,7 +102,10 @@ class ControlLoop {
   bool blending_ = false;
   Nanos blend_start_ = 0;
   Nanos blend_duration_ = 0;
-  std::vector<double> blend_offset_;  // last request - new controller's first output
+  std::vector<double> blend_offset_;  // the request when the blend started
+  // The bound on the request's change per channel per tick during a blend (issue 14: "at
+  // most 5 us per channel per tick across the switch"), well inside the site slew limit.
+  static constexpr double kBlendStepUs = 5.0;
   std::vector<double> request_;       // this tick's request before the interlock
   bool request_closed_loop_ = false;
   config::ControllerMode blend_from_ = config::ControllerMode::cop;

@@ -28,3 +28,6 @@ stance_add_test(test_recording_file SOURCES test_recording_file.cpp LIBS stance_
 add_dependencies(test_recording_file stance)
 target_compile_definitions(test_recording_file PRIVATE STANCE_EXE="$<TARGET_FILE:stance>"
                                                        STANCE_VERSION="${PROJECT_VERSION}")
+
+# Issue 14's controller switch on the simulated subject, rung 1 and rung 2.
+stance_add_test(test_controller_switch SOURCES test_controller_switch.cpp LIBS stance_app LABELS integration)
