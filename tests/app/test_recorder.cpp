@@ -31,6 +31,59 @@ TEST(Recorder, HeaderHasTheDocumentedColumnsAndEveryMuscle) {
   for (const auto& m : p.muscles) {
     EXPECT_NE(std::find(cols.begin(), cols.end(), "pw_" + m.name), cols.end()) << m.name;
   }
+  // Issue 14's columns come last, after the muscles, in core/sensors.hpp's Joint order.
+  const std::vector<std::string> tail{"controller",
+                                      "joint_err_trunk_pitch_rad",
+                                      "joint_err_r_ankle_pf_rad",
+                                      "joint_err_l_ankle_pf_rad",
+                                      "joint_err_r_knee_fe_rad",
+                                      "joint_err_l_knee_fe_rad",
+                                      "joint_err_r_hip_fe_rad",
+                                      "joint_err_l_hip_fe_rad",
+                                      "joint_err_r_hip_ab_rad",
+                                      "joint_err_l_hip_ab_rad"};
+  ASSERT_GE(cols.size(), tail.size());
+  EXPECT_EQ(std::vector<std::string>(cols.end() - static_cast<std::ptrdiff_t>(tail.size()), cols.end()), tail);
+}
+
+TEST(Recorder, ControllerIsTheModeOrTheBlendAndJointErrorsAreEmptyWithoutAReference) {
+  const config::Profile p = config::load_profile_by_name("S1");
+  TickRecord r;
+  r.applied_pw_us.assign(p.muscles.size(), 0);
+  const auto cells = [](const std::string& row) {
+    std::vector<std::string> out;
+    std::string cell;
+    for (char ch : row) {
+      if (ch == ',') {
+        out.push_back(cell);
+        cell.clear();
+      } else {
+        cell.push_back(ch);
+      }
+    }
+    out.push_back(cell);
+    return out;
+  };
+  const std::size_t controller = CsvRecorder::columns(p).size() - 10;
+  auto v = cells(format_record_row(r));
+  ASSERT_EQ(v.size(), CsvRecorder::columns(p).size());
+  EXPECT_EQ(v[controller], "cop");
+  for (std::size_t j = 1; j <= 9; ++j) EXPECT_EQ(v[controller + j], "") << j;
+
+  r.controller = config::ControllerMode::joint;
+  r.blending = true;
+  r.blend_from = config::ControllerMode::cop;
+  r.has_joint_error = true;
+  r.joint_error_rad[0] = -0.125;
+  r.joint_error_rad[8] = 1.0 / 3.0;
+  v = cells(format_record_row(r));
+  EXPECT_EQ(v[controller], "cop>joint");
+  EXPECT_EQ(v[controller + 1], "-0.125");
+  EXPECT_EQ(std::strtod(v[controller + 9].c_str(), nullptr), 1.0 / 3.0);
+  EXPECT_EQ(v[controller + 2], "0");
+
+  r.blending = false;
+  EXPECT_EQ(cells(format_record_row(r))[controller], "joint");
 }
 
 TEST(Recorder, NumbersReadBackExactlyAndFlagsAreZeroOne) {

@@ -83,6 +83,11 @@ std::vector<TickRecord> tricky_records(const config::Profile& p) {
   a.walker_n = {1e-17, 12.5, -3.0};
   a.pull_n = 20.19;
   a.pull_dir = PullDirection::ri;
+  a.controller = config::ControllerMode::joint;
+  a.blending = true;
+  a.blend_from = config::ControllerMode::cop;
+  a.has_joint_error = true;
+  a.joint_error_rad = {0.1 + 0.2, -1e-300, 0.0, -0.0, 1.0 / 3.0, 5e-324, -2.5, 3.0, 1e300};
   for (std::size_t i = 0; i < p.muscles.size(); ++i) a.applied_pw_us.push_back(static_cast<int>(i * 7));
   out.push_back(a);
 
@@ -231,6 +236,14 @@ TEST(RecordingFile, EveryColumnReadsBackExactlyNaNIncluded) {
     EXPECT_EQ(r.text("action")[i], safety::to_string(t.action));
     EXPECT_EQ(r.text("pull_dir")[i], t.pull_dir ? to_string(*t.pull_dir) : "");
     EXPECT_EQ(r.text("active_flags")[i], t.active_flags);
+    EXPECT_EQ(r.text("controller")[i], i == 0 ? "cop>joint" : "cop");
+    const char* joints[] = {"trunk_pitch", "r_ankle_pf", "l_ankle_pf", "r_knee_fe", "l_knee_fe",
+                            "r_hip_fe",    "l_hip_fe",   "r_hip_ab",   "l_hip_ab"};
+    for (std::size_t j = 0; j < 9; ++j) {
+      const double got = r.numbers("joint_err_" + std::string(joints[j]) + "_rad")[i];
+      if (t.has_joint_error) EXPECT_TRUE(same_double(t.joint_error_rad[j], got)) << joints[j];
+      else EXPECT_TRUE(std::isnan(got)) << joints[j] << ": no reference is an empty cell, NaN";
+    }
   }
   EXPECT_EQ(r.text("state")[0], "lean-target");
   EXPECT_TRUE(std::isnan(r.numbers("cop_x_mm")[1]));
@@ -245,7 +258,8 @@ TEST(RecordingFile, EveryColumnReadsBackExactlyNaNIncluded) {
   ASSERT_EQ(cells.size(), r.columns().size());
   for (std::size_t c = 0; c < cells.size(); ++c) {
     const std::string& name = r.columns()[c];
-    if (name == "state" || name == "action" || name == "pull_dir" || name == "active_flags") {
+    if (name == "state" || name == "action" || name == "pull_dir" || name == "active_flags" ||
+        name == "controller") {
       EXPECT_EQ(r.text(name)[0], cells[c]) << name;
     } else {
       EXPECT_TRUE(same_double(std::strtod(cells[c].c_str(), nullptr), r.numbers(name)[0])) << name;
