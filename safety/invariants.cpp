@@ -112,8 +112,11 @@ const std::vector<InvariantViolation>& InvariantChecker::check(const SafeStimCom
       const bool rising_at_limit = step > 0 && step == static_cast<int>(budget);
       if (pw < floor_pw && !rising_at_limit) {
         violate(i, Invariant::closed_loop_floor,
-                pw_text() + " below the " + std::string(to_string(ctx.floor_mode)) +
-                    " floor " + std::to_string(floor_pw) + " us in closed loop");
+                pw_text() + " below " +
+                    (ctx.floor_mode == FloorMode::cop     ? std::string("the baseline ")
+                     : ctx.floor_mode == FloorMode::joint ? std::string("joint_min_us ")
+                                                          : std::string("the blend's floor ")) +
+                    std::to_string(floor_pw) + " us in closed loop");
       }
     }
   }

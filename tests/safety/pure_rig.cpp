@@ -15,7 +15,8 @@ PureRig::PureRig(std::uint64_t seed, const config::Profile& profile)
       interlock_(profile),
       monitor_(profile, default_safety_config()),
       oracle_(profile),
-      s_(profile, seed) {}
+      s_(profile, seed),
+      floor_mode_(static_cast<FloorMode>(seed % 3)) {}
 
 CheckContext PureRig::context() const {
   using states::State;
@@ -70,6 +71,7 @@ const TickObservation& PureRig::tick() {
   InterlockContext ic;
   ic.now = now_;
   ic.closed_loop = d_.closed_loop;
+  ic.floor_mode = floor_mode_;
   ic.baseline_us = r_.baseline;
   ic.zero_required = d_.state == states::State::sit && !d_.ramp;
   ic.stim_off = d_.state == states::State::fault && d_.action == FaultAction::stim_off;

@@ -29,6 +29,9 @@ class PureRig {
   SafetyMonitor monitor_;
   InvariantChecker oracle_;
   Sensors s_;
+  // The closed-loop floor of every tick of this sequence (interlock.hpp): seeds cycle through
+  // cop, joint and blend, so the property tests cover every controller's band.
+  FloorMode floor_mode_;
   Nanos now_ = 0;
   Nanos pull_until_ = -1;  // the actuator plays a pull until then
   TickObservation r_;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "safety/interlock.hpp"
+#include "safety/invariants.hpp"
 
 namespace stance::safety {
 namespace {
@@ -131,6 +132,113 @@ TEST(Interlock, ClosedLoopFloorIsTheBaseline) {
   EXPECT_EQ(c.channels()[0].pw_us, 10);
   ASSERT_FALSE(il.last_clamps().empty());
   EXPECT_EQ(il.last_clamps()[0].rule, ClampRule::below_closed_loop_floor);
+}
+
+// Issue 14: the closed-loop floor by controller. r_gs controlled (p_norm 10, joint_min 4);
+// r_te postural here (p_norm 50, no joint_min: its joint floor is p_norm).
+config::Profile mode_profile() {
+  config::Profile p = two_muscle_profile();
+  p.muscles[0].joint_min_us = 4;
+  p.muscles[1].function = config::MuscleFunction::postural;
+  p.muscles[1].plane.reset();
+  p.muscles[1].p_norm_us = 50;
+  return p;
+}
+
+std::vector<int> apply_floor(FloorMode mode, std::vector<double> request) {
+  const config::Profile p = mode_profile();
+  Interlock il(p);
+  Nanos t = 0;
+  settle(il, t, {10.0, 50.0});
+  const std::vector<double> baseline{10.0, 50.0};
+  InterlockContext x = at(t + from_ms(10));
+  x.closed_loop = true;
+  x.baseline_us = baseline;
+  x.floor_mode = mode;
+  const SafeStimCommand c = il.apply(request, x);
+  return {c.channels()[0].pw_us, c.channels()[1].pw_us};
+}
+
+TEST(Interlock, ClosedLoopFloorDependsOnTheController) {
+  // cop: the controlled muscle at its baseline, the postural one unbounded below.
+  EXPECT_EQ(apply_floor(FloorMode::cop, {2.0, 40.0}), (std::vector<int>{10, 40}));
+  // joint: every muscle at its joint_min_us (default p_norm).
+  EXPECT_EQ(apply_floor(FloorMode::joint, {2.0, 40.0}), (std::vector<int>{4, 50}));
+  EXPECT_EQ(apply_floor(FloorMode::joint, {6.0, 60.0}), (std::vector<int>{6, 60}));
+  // a blend: the lower of the two floors on controlled muscles, none on postural ones.
+  EXPECT_EQ(apply_floor(FloorMode::blend, {2.0, 40.0}), (std::vector<int>{4, 40}));
+  EXPECT_EQ(closed_loop_floor_us(FloorMode::blend, true, 3.0, 4.0), 3.0);
+  EXPECT_LT(closed_loop_floor_us(FloorMode::cop, false, 3.0, 4.0), 0.0);
+}
+
+TEST(Interlock, RefusesAJointFloorAbovePnorm) {
+  config::Profile p = mode_profile();
+  p.muscles[0].joint_min_us = 11;
+  EXPECT_THROW(Interlock{p}, std::invalid_argument);
+}
+
+// The property in both modes: whatever is asked (NaN, inf, negative, huge), every emitted PW
+// is within [0, ceiling] and, in closed loop, at or above the mode's floor unless it is rising
+// toward it at the slew limit; the independent checker agrees on every tick.
+TEST(Interlock, EveryModeKeepsItsFloorUnderRandomRequests) {
+  const config::Profile p = mode_profile();
+  const double joint_floor[] = {4.0, 50.0};
+  const bool controlled[] = {true, false};
+  std::uint64_t x = 0x9e3779b97f4a7c15ULL;
+  auto next = [&] {  // xorshift64: reproducible, no library state
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    return x;
+  };
+  for (const FloorMode mode : {FloorMode::cop, FloorMode::joint, FloorMode::blend}) {
+    Interlock il(p);
+    InvariantChecker oracle(p);
+    Nanos t = 0;
+    // The first command has no elapsed time, so no slew budget: start from a written 0.
+    oracle.note_written(il.apply(std::vector<double>{0.0, 0.0}, at(t)));
+    std::vector<int> prev{0, 0};
+    int floored_ticks = 0;
+    for (int k = 0; k < 5000; ++k) {
+      t += from_ms(10);
+      const double pick[] = {std::numeric_limits<double>::quiet_NaN(),
+                             std::numeric_limits<double>::infinity(), -50.0, 1e9,
+                             double(next() % 300), double(next() % 12)};
+      const std::vector<double> request{pick[next() % 6], pick[next() % 6]};
+      const std::vector<double> baseline{double(next() % 11), double(next() % 60)};
+      InterlockContext c = at(t);
+      c.closed_loop = next() % 4 != 0;
+      c.baseline_us = baseline;
+      c.floor_mode = mode;
+      const SafeStimCommand out = il.apply(request, c);
+      EXPECT_TRUE(oracle.check(out, c).empty()) << to_string(mode) << " tick " << k;
+      oracle.note_written(out);
+      for (std::size_t i = 0; i < 2; ++i) {
+        const int pw = out.channels()[i].pw_us;
+        EXPECT_GE(pw, 0);
+        EXPECT_LE(pw, il.bounds()[i].ceiling_us);
+        const double f = c.closed_loop ? closed_loop_floor_us(mode, controlled[i], baseline[i],
+                                                              joint_floor[i])
+                                       : -1.0;
+        // What the mode means, spelled out independently of the shared rule:
+        if (c.closed_loop && mode == FloorMode::joint) {
+          EXPECT_EQ(f, joint_floor[i]);
+        }
+        if (c.closed_loop && !controlled[i] && mode != FloorMode::joint) {
+          EXPECT_LT(f, 0.0);
+        }
+        if (f >= 0.0) {
+          const int floor_pw = std::min(static_cast<int>(std::lround(f)), il.bounds()[i].ceiling_us);
+          const bool rising_at_limit = pw - prev[i] == 25;
+          EXPECT_TRUE(pw >= floor_pw || rising_at_limit)
+              << to_string(mode) << " tick " << k << " muscle " << i << ": " << pw << " < " << floor_pw;
+          ++floored_ticks;
+        }
+        prev[i] = pw;
+      }
+    }
+    EXPECT_GT(floored_ticks, 1000) << to_string(mode);
+  }
 }
 
 TEST(Interlock, AnInRangeRequestPassesUnchanged) {

@@ -18,7 +18,12 @@ int sequences(int fallback) {
 constexpr int kTicks = 600;  // 6 s of 100 Hz control per sequence: past a 3 s stand ramp
 
 TEST(Randomised, InvariantsHoldAndNoFaultClearsWithoutAck) {
-  const config::Profile profile = config::load_profile_by_name("S1");
+  // Joint floors below p_norm on every other muscle, so the joint and blend floors differ from
+  // the CoP mode's (issue 14's joint_min_us).
+  config::Profile profile = config::load_profile_by_name("S1");
+  for (std::size_t i = 0; i < profile.muscles.size(); i += 2) {
+    profile.muscles[i].joint_min_us = profile.muscles[i].p_norm_us / 2;
+  }
   Totals totals;
   const int n = sequences(2000);
   for (int seq = 0; seq < n; ++seq) {
