@@ -18,7 +18,7 @@ PwLimits::PwLimits(const config::Profile& profile)
       ceiling = std::min(ceiling, static_cast<int>(std::floor(e.charge_max_uc * 1e3 / m.amplitude_ma)));
     }
     channels_.push_back({m.name, m.channel, std::max(ceiling, 0), m.amplitude_ma, e.charge_max_uc,
-                         m.function == config::MuscleFunction::controlled});
+                         m.function == config::MuscleFunction::controlled, m.joint_floor_us()});
   }
   last_pw_.assign(channels_.size(), 0);
 }
@@ -61,12 +61,22 @@ std::string PwLimits::check(const Observation& obs) {
     }
     // Closed loop: at or above the (ramping) baseline, unless still rising to it at the slew
     // limit (the interlock lets the slew backstop win).
-    if (obs.loop_ran && obs.closed_loop && c.controlled && i < obs.baseline_us.size() &&
-        std::isfinite(obs.baseline_us[i])) {
-      const int floor_us = std::clamp(static_cast<int>(std::lround(obs.baseline_us[i])), 0, c.ceiling_us);
+    // The floor is the controller's (issue 14): the baseline on controlled muscles in cop mode,
+    // every muscle's joint_min_us in joint mode, the lower of both on controlled ones in a blend.
+    const bool has_base = i < obs.baseline_us.size() && std::isfinite(obs.baseline_us[i]);
+    const double base = has_base ? obs.baseline_us[i] : 0.0;
+    const bool floored = obs.floor_mode == safety::FloorMode::joint || (c.controlled && has_base);
+    const double floor_wish = obs.floor_mode == safety::FloorMode::cop     ? base
+                              : obs.floor_mode == safety::FloorMode::joint ? double(c.joint_floor_us)
+                                                                           : std::min(base, double(c.joint_floor_us));
+    if (obs.loop_ran && obs.closed_loop && floored) {
+      const int floor_us = std::clamp(static_cast<int>(std::lround(floor_wish)), 0, c.ceiling_us);
       const bool rising_at_limit = have_last_ && k.pw_us >= prev + static_cast<int>(std::floor(max_step));
       if (k.pw_us < floor_us && !rising_at_limit) {
-        fail(fmt::format("{}: PW {} µs below the closed-loop floor p_norm = {} µs", who, k.pw_us,
+        fail(fmt::format("{}: PW {} µs below the closed-loop floor {} = {} µs", who, k.pw_us,
+                         obs.floor_mode == safety::FloorMode::cop     ? "p_norm"
+                         : obs.floor_mode == safety::FloorMode::joint ? "joint_min_us"
+                                                                      : "min(p_norm, joint_min_us)",
                          floor_us));
       }
     }

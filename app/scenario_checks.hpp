@@ -24,6 +24,9 @@ struct Observation {
   safety::FaultAction action = safety::FaultAction::none;
   bool closed_loop = false;
   std::vector<double> baseline_us;  // per muscle, as the interlock was given it this tick
+  // Which closed-loop floor applies (safety/interlock.hpp): the controller the request
+  // followed, or a blend between two.
+  safety::FloorMode floor_mode = safety::FloorMode::cop;
   std::vector<safety::FlagId> flags;  // raised this tick
   std::vector<states::ReasonCode> reasons;  // of the supervisor's events this tick
   // What the stimulator was told, and whether it was told at this instant.
@@ -58,6 +61,7 @@ class PwLimits {
     double amplitude_ma = 0.0;
     double charge_max_uc = 0.0;
     bool controlled = false;
+    int joint_floor_us = 0;  // joint_min_us, default p_norm (issue 14)
   };
   std::vector<Channel> channels_;
   double slew_us_per_s_ = 0.0;

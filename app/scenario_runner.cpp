@@ -47,6 +47,9 @@ class Observer {
     if (loop_ran) {
       const TickRecord& rec = session_.loop().last();
       o.closed_loop = rec.closed_loop;
+      o.floor_mode = rec.blending                                   ? safety::FloorMode::blend
+                     : rec.controller == config::ControllerMode::joint ? safety::FloorMode::joint
+                                                                     : safety::FloorMode::cop;
       d.baseline_at(o.t, o.baseline_us);
       const safety::SafetyFlags& flags = session_.loop().safety().flags();
       for (std::size_t k = 0; k < safety::kFlagCount; ++k) {
