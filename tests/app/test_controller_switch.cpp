@@ -141,6 +141,28 @@ TEST(ControllerSwitch, AFullBlendToJointEndsWithoutABumpOnRung2) {
   EXPECT_GE(s.ticks, static_cast<int>(profile.control.blend_s * profile.control.rate_hz));
 }
 
+// A profile in joint mode: the joint controller takes over when the loop closes after the
+// rise, from the CoP controller's baseline, about the posture measured at that tick.
+TEST(ControllerSwitch, AJointProfileBlendsInWhenTheLoopCloses) {
+  config::Profile profile = config::load_profile_by_name("S1");
+  profile.control.mode = ControllerMode::joint;
+  const std::vector<Tick> ticks = run(profile, {at(0.0, "stand")}, 5.0, sim::SubjectModel::two_plane);
+  std::size_t first = ticks.size();
+  for (std::size_t k = 0; k < ticks.size() && first == ticks.size(); ++k) {
+    if (ticks[k].record.controller == ControllerMode::joint) first = k;
+  }
+  ASSERT_LT(first, ticks.size()) << "the joint controller never ran";
+  EXPECT_TRUE(ticks[first].record.closed_loop);
+  EXPECT_FALSE(ticks[first - 1].record.closed_loop) << "it starts when the loop closes";
+  EXPECT_GE(to_seconds(ticks[first].record.t), profile.control.sit_to_stand_s);
+  EXPECT_TRUE(ticks[first].record.blending);
+  EXPECT_EQ(ticks[first].record.blend_from, ControllerMode::cop);
+  for (double e : ticks[first].record.joint_error_rad) EXPECT_EQ(e, 0.0);
+  const SwitchStats s = across(ticks, first, ticks.size());
+  EXPECT_LE(s.max_step_us, 5.0 + 1e-9);
+  EXPECT_EQ(s.clamped_ticks, 0);
+}
+
 TEST(ControllerSwitch, RefusedDuringARampAndInPerturbedChangingNothing) {
   const config::Profile profile = config::load_profile_by_name("S1");
   const std::vector<TimedCommand> script{at(0.0, "stand"), at(1.0, "controller joint"),

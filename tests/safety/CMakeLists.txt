@@ -21,7 +21,7 @@ stance_add_test(test_safety_randomised
   LABELS unit)
 if(TARGET stance_app)
   stance_add_test(test_safety_loop
-    SOURCES test_loop_randomised.cpp loop_rig.cpp random_inputs.cpp
+    SOURCES test_loop_randomised.cpp test_loop_joint_mode.cpp loop_rig.cpp random_inputs.cpp
     LIBS stance_app
     LABELS unit)
 endif()
