@@ -70,7 +70,8 @@ TEST(MuscleAllocation, EveryGroupsSecondaryDofsComeAfterItsPrimaryInTheOrder) {
   };
   for (const MuscleGroup& g : muscle_groups()) {
     const config::Muscle m = joint_muscle(std::string("r_") + std::string(g.abbrev), 1, 0);
-    const MuscleStrength& s = MuscleAllocation({m}, {}).muscles()[0];
+    const MuscleAllocation allocation({m}, {});  // kept alive: s refers into it
+    const MuscleStrength& s = allocation.muscles()[0];
     if (!s.primary) continue;
     for (std::size_t k = 0; k < kJointCount; ++k) {
       if (s.moment_per_excitation_nm[k] == 0.0 || k == joint_index(*s.primary)) continue;
